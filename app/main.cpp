@@ -1,0 +1,44 @@
+// sfrdem: the command-line program. Sub-commands register themselves (app/command.hpp).
+#include "app/command.hpp"
+#include "engine/health_check.hpp"
+#include "io/config_error.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <iostream>
+
+namespace sfrdem::app {
+std::vector<Command>& registered_commands() {
+  static std::vector<Command> commands;
+  return commands;
+}
+}  // namespace sfrdem::app
+
+int main(int argc, char** argv) {
+  CLI::App program{"sfrdem: discrete-element simulation of dense granular flow, and Stochastic Flow Rule predictions"};
+  program.set_version_flag("--version", std::string("sfrdem ") + SFRDEM_VERSION + " (" + SFRDEM_GIT_REVISION + ")");
+  program.require_subcommand(1);
+  spdlog::set_pattern("[%H:%M:%S] %v");
+  for (const auto& command : sfrdem::app::registered_commands()) command.add_to(program);
+  try {
+    program.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = program.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const sfrdem::io::ConfigError& e) {
+    std::cerr << "sfrdem: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "sfrdem: error: " << e.what() << "\n";
+    return 2;
+  } catch (const sfrdem::PhysicsFailure& e) {
+    std::cerr << "sfrdem: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "sfrdem: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

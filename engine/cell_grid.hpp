@@ -1,0 +1,39 @@
+#pragma once
+// A uniform grid of cells at least one interaction range wide, holding entries: real particles and
+// the images through which periodic partners are seen. Used only while building neighbour lists.
+#include "engine/vec3.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace sfrdem {
+
+class CellGrid {
+ public:
+  // Covers [lo, hi] with cells no smaller than min_cell, and no more than max_cells cells.
+  void set_geometry(const Vec3& lo, const Vec3& hi, double min_cell, std::size_t max_cells);
+  int cell_of(const Vec3& x) const;
+  std::size_t cell_count() const { return static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]; }
+  const std::array<int, 3>& dims() const { return n_; }
+  int index(int ix, int iy, int iz) const { return ix + n_[0] * (iy + n_[1] * iz); }
+  void coordinates(int cell, int& ix, int& iy, int& iz) const;
+
+  // Entries are given in order; fill() groups them by cell and keeps that order within each cell.
+  void fill(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& packed);
+  std::uint32_t cell_begin(int cell) const { return start_[cell]; }
+  std::uint32_t cell_end(int cell) const { return start_[cell + 1]; }
+  const Vec3& position(std::uint32_t e) const { return pos_[e]; }
+  std::uint32_t packed(std::uint32_t e) const { return packed_[e]; }
+
+ private:
+  Vec3 lo_ = Vec3::Zero();
+  double inv_size_ = 1.0;
+  std::array<int, 3> n_{1, 1, 1};
+  std::vector<std::uint32_t> start_;
+  std::vector<Vec3> pos_;
+  std::vector<std::uint32_t> packed_;
+  std::vector<int> cell_scratch_;
+};
+
+}  // namespace sfrdem

@@ -1,0 +1,168 @@
+#pragma once
+// The DEM engine: particles, one contact law, walls, periodic boundaries, the frozen and driven
+// groups, and the time loop (velocity Verlet as LAMMPS fix nve/sphere, physics/dem.md §3).
+// A scenario builds a Simulation, then calls step() and reads the particles between steps.
+#include "engine/block_layout.hpp"
+#include "engine/boundaries.hpp"
+#include "engine/cell_grid.hpp"
+#include "engine/contact_law.hpp"
+#include "engine/health_check.hpp"
+#include "engine/neighbor_list.hpp"
+#include "engine/parallel.hpp"
+#include "engine/particle_store.hpp"
+#include "engine/run_statistics.hpp"
+#include "engine/walls.hpp"
+
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <vector>
+
+namespace sfrdem {
+
+// How the driven group moves: rigid rotation about an axis through `centre` plus a translation.
+// Its particles' spins are set to the angular velocity, as LAMMPS fix move rotate does.
+struct DrivenMotion {
+  Vec3 centre = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ();
+  double angular_velocity = 0.0;
+  Vec3 velocity = Vec3::Zero();
+};
+
+enum class Integrator {
+  velocity_verlet,   // LAMMPS fix nve/sphere: half kick, drift, forces, half kick
+  symplectic_euler,  // drift with the current velocity, forces, then a full kick
+};
+
+Integrator parse_integrator(const std::string& name);
+const char* integrator_name(Integrator integrator);
+
+struct NeighborSettings {
+  double skin = 0.1;
+  bool exclude_rigid_pairs = true;  // frozen-frozen, driven-driven and driven-frozen pairs never move apart
+  int max_blocks = 64;
+  int min_particles_per_block = 200;
+};
+
+struct SimulationSettings {
+  double dt = 1e-4;
+  Vec3 gravity = Vec3(0.0, 0.0, -1.0);
+  ContactLawKind law = ContactLawKind::hertz;
+  ContactCoefficients pair;  // in the law's LAMMPS normalisation
+  Integrator integrator = Integrator::velocity_verlet;
+  NeighborSettings neighbor;
+  HealthLimits health;
+  double reference_impact_speed = 1.0;  // for the collision time quoted in diagnoses
+  int threads = 1;
+  ThreadRuntime runtime = ThreadRuntime::tbb;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(SimulationSettings settings);
+  ~Simulation();
+
+  const SimulationSettings& settings() const { return settings_; }
+  ParticleStore& particles() { return particles_; }
+  const ParticleStore& particles() const { return particles_; }
+  Boundaries& boundaries() { return boundaries_; }
+  const Boundaries& boundaries() const { return boundaries_; }
+  DrivenMotion& driven_motion() { return driven_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  Wall& wall(std::size_t k) { return walls_[k]; }
+  // Walls may be added before initialise() only.
+  void add_wall(Wall wall);
+  const NeighborList& neighbors() const { return list_; }
+  const BlockLayout& blocks() const { return layout_; }
+
+  // Builds the neighbour lists and computes the forces of the initial state without touching the
+  // tangential histories (the LAMMPS "setup" force call).
+  void initialise();
+  bool initialised() const { return initialised_; }
+  void step();
+  void run(std::uint64_t steps);
+
+  double time() const { return time_; }
+  std::uint64_t step_count() const { return step_; }
+  double dt() const { return settings_.dt; }
+  // Changing dt keeps the state; the next step uses the new value.
+  void set_dt(double dt);
+  void set_pair_friction(double mu);
+
+  // Particle changes take effect at the next neighbour rebuild, which they force at the next step.
+  void insert(const ParticleState& p);
+  void remove_where(const std::function<bool(std::size_t slot)>& predicate);
+  // Regroups particles (for example when a Couette packing becomes a shear cell): frozen and driven
+  // particles get zero velocity and spin until the driven motion sets them.
+  void set_group(std::size_t slot, Group g);
+  std::uint64_t removed_count() const { return removed_; }
+  std::uint64_t next_id() const { return next_id_; }
+
+  const RunStatistics& statistics() const { return stats_; }
+  const StepHealth& last_health() const { return health_; }
+  TimeStepContext time_step_context() const;
+  double kinetic_energy() const;  // mobile particles, translation and rotation
+  std::size_t bytes_per_particle() const;
+
+  // Exact binary state (particles, histories, lists, clocks): a restored simulation continues
+  // bit for bit. Settings, walls and boundaries are rebuilt by the caller from the same input.
+  void save_state(std::ostream& out) const;
+  void load_state(std::istream& in);
+
+ private:
+  template <class Law> void compute_forces(bool update_history, bool integrate);
+  template <class Law, bool kUpdateHistory> void compute_block_pairs(const Law& law, int block);
+  template <class Law> void finish_block(const Law& law, int block, bool update_history, bool integrate);
+  void initial_integrate();
+  void dispatch_forces(bool update_history, bool integrate);
+  void rebuild();
+  void transfer_history(const NeighborList& old_list, const std::vector<std::uint32_t>& new_to_old,
+                        const std::vector<std::uint8_t>& remap_code);
+  void build_lists();
+  void reduce_health();
+
+  SimulationSettings settings_;
+  ParticleStore particles_;
+  Boundaries boundaries_;
+  std::vector<Wall> walls_;
+  int wall_slots_ = 0;
+  std::vector<Vec3> wall_shear_;  // particle-major: wall_slots_ entries per particle
+  DrivenMotion driven_;
+  Parallel parallel_;
+  BlockLayout layout_;
+  CellGrid grid_;
+  NeighborList list_;
+  std::vector<Vec3> x_at_build_;
+  HealthMonitor monitor_;
+
+  // Partial results of one block in one step; padded so that blocks never share a cache line.
+  struct alignas(64) BlockTally {
+    double max_overlap_fraction = 0.0;
+    std::uint32_t overlap_i = 0, overlap_j = 0;
+    int overlap_wall = -1;  // >= 0: the overlap was against this wall
+    double max_speed_squared = 0.0;
+    std::uint32_t fastest = 0;
+    bool non_finite = false;
+    std::uint32_t non_finite_slot = 0;
+    double kinetic_energy = 0.0;
+    std::uint64_t touching = 0;
+    std::uint64_t wall_contacts = 0;
+    double max_displacement_squared = 0.0;
+  };
+  std::vector<BlockTally> tallies_;
+
+  std::vector<ParticleState> pending_insertions_;
+  std::vector<std::uint8_t> pending_removal_;  // per slot
+  bool removals_pending_ = false;
+  bool rebuild_needed_ = true;
+  bool initialised_ = false;
+
+  double time_ = 0.0;
+  std::uint64_t step_ = 0;
+  std::uint64_t removed_ = 0;
+  std::uint64_t next_id_ = 1;
+  RunStatistics stats_;
+  StepHealth health_;
+};
+
+}  // namespace sfrdem

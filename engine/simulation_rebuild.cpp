@@ -1,0 +1,252 @@
+// Neighbour rebuilds: apply insertions and removals, bring particles back into the periodic domain,
+// re-sort them by block and cell, rebuild the Verlet lists, and carry every tangential history over.
+#include "engine/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace sfrdem {
+
+namespace {
+constexpr std::uint32_t kNoOldSlot = std::numeric_limits<std::uint32_t>::max();
+
+// Stable counting sort of `items` by key(item) in [0, buckets).
+template <class Key>
+void counting_sort(std::vector<std::uint32_t>& items, std::size_t buckets, Key key) {
+  std::vector<std::uint32_t> count(buckets + 1, 0);
+  for (std::uint32_t it : items) ++count[key(it) + 1];
+  for (std::size_t b = 0; b < buckets; ++b) count[b + 1] += count[b];
+  std::vector<std::uint32_t> out(items.size());
+  for (std::uint32_t it : items) out[count[key(it)]++] = it;
+  items.swap(out);
+}
+}  // namespace
+
+void Simulation::rebuild() {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto& p = particles_;
+  const std::size_t old_listed = list_.particles();  // slots the old lists know
+
+  // Insertions join as new slots at the end; they have no history yet.
+  for (const ParticleState& q : pending_insertions_) {
+    p.add(q);
+    wall_shear_.resize(wall_shear_.size() + wall_slots_, Vec3::Zero());
+    x_at_build_.push_back(q.x);
+  }
+  pending_insertions_.clear();
+  const std::size_t n_all = p.size();
+  pending_removal_.resize(n_all, 0);
+
+  // Back into the primary domain; histories turn with the particle when a wedge face rotates it.
+  std::vector<std::uint8_t> remap(n_all, 0);
+  if (boundaries_.any()) {
+    for (std::size_t i = 0; i < n_all; ++i) {
+      const int code = boundaries_.remap(p.x[i], p.v[i], p.omega[i]);
+      remap[i] = static_cast<std::uint8_t>(code);
+      if (code && boundaries_.transform(code).rotates) {
+        const ImageTransform& t = boundaries_.transform(code);
+        for (int s = 0; s < wall_slots_; ++s) {
+          Vec3& h = wall_shear_[i * wall_slots_ + s];
+          h = t.rotate(h);
+        }
+      }
+    }
+  }
+
+  std::vector<std::uint32_t> order;
+  order.reserve(n_all);
+  for (std::uint32_t i = 0; i < n_all; ++i) {
+    if (pending_removal_[i]) ++removed_;
+    else order.push_back(i);
+  }
+  pending_removal_.clear();
+  removals_pending_ = false;
+
+  // Blocks and cells from the kept particles.
+  std::vector<Vec3> kept_x(order.size());
+  double max_radius = 0.0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    kept_x[k] = p.x[order[k]];
+    max_radius = std::max(max_radius, p.radius[order[k]]);
+  }
+  const double reach = 2.0 * max_radius + settings_.neighbor.skin;
+  BlockLayout layout = choose_block_layout(kept_x, boundaries_, reach, settings_.neighbor.max_blocks,
+                                           settings_.neighbor.min_particles_per_block);
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  if (!kept_x.empty()) {
+    lo = hi = kept_x[0];
+    for (const Vec3& x : kept_x) {
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+    if (boundaries_.periodic(a)) {
+      lo[a] = boundaries_.lo()[a];
+      hi[a] = boundaries_.hi()[a];
+      if (boundaries_.hi()[a] - boundaries_.lo()[a] < 2.0 * reach)
+        throw std::invalid_argument("periodic length along axis " + std::to_string(a) +
+                                    " must be at least twice the interaction range " + std::to_string(reach));
+    }
+  if (boundaries_.has_wedge())
+    for (const Vec3& x : kept_x) {
+      const double rho = std::hypot(x.x() - boundaries_.wedge_centre().x(), x.y() - boundaries_.wedge_centre().y());
+      if (boundaries_.minimum_image_distance_at(rho) < 2.0 * reach)
+        throw std::invalid_argument("a particle at distance " + std::to_string(rho) +
+                                    " from the wedge axis would meet its own image: the wedge is too narrow there");
+    }
+  grid_.set_geometry(lo - Vec3::Constant(reach), hi + Vec3::Constant(reach), reach,
+                     std::max<std::size_t>(4 * order.size(), 1024));
+
+  // Sort by block, and by cell within a block, for memory locality and contiguous block ranges.
+  std::vector<int> cell(n_all, 0), block(n_all, 0);
+  for (std::uint32_t i : order) {
+    cell[i] = grid_.cell_of(p.x[i]);
+    block[i] = layout.block_of(p.x[i]);
+  }
+  counting_sort(order, grid_.cell_count(), [&](std::uint32_t i) { return static_cast<std::size_t>(cell[i]); });
+  counting_sort(order, layout.count, [&](std::uint32_t i) { return static_cast<std::size_t>(block[i]); });
+  layout.start.assign(layout.count + 1, 0);
+  for (std::uint32_t i : order) ++layout.start[block[i] + 1];
+  for (int b = 0; b < layout.count; ++b) layout.start[b + 1] += layout.start[b];
+
+  p.gather(order);
+  std::vector<Vec3> shear_sorted(order.size() * wall_slots_);
+  std::vector<std::uint8_t> remap_sorted(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    std::copy_n(wall_shear_.begin() + static_cast<std::ptrdiff_t>(order[k] * wall_slots_), wall_slots_,
+                shear_sorted.begin() + static_cast<std::ptrdiff_t>(k * wall_slots_));
+    remap_sorted[k] = remap[order[k]];
+  }
+  wall_shear_.swap(shear_sorted);
+  // Map new slots to the slots the old neighbour lists use.
+  std::vector<std::uint32_t> new_to_old(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) new_to_old[k] = order[k] < old_listed ? order[k] : kNoOldSlot;
+
+  layout_ = std::move(layout);
+  NeighborList old_list = std::move(list_);
+  build_lists();
+  transfer_history(old_list, new_to_old, remap_sorted);
+  x_at_build_ = p.x;
+  rebuild_needed_ = false;
+  ++stats_.rebuilds;
+  stats_.listed_pairs = list_.entries();
+  stats_.rebuild_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Simulation::build_lists() {
+  const auto& p = particles_;
+  const std::size_t n = p.size();
+  double max_radius = 0.0;
+  for (double r : p.radius) max_radius = std::max(max_radius, r);
+  const double skin = settings_.neighbor.skin;
+  const double reach = 2.0 * max_radius + skin;
+
+  // Grid entries: every particle, then the images through which periodic partners see it.
+  std::vector<Vec3> entry_x;
+  std::vector<std::uint32_t> entry_packed;
+  entry_x.reserve(n + n / 4);
+  entry_packed.reserve(n + n / 4);
+  std::vector<std::uint8_t> codes;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    entry_x.push_back(p.x[i]);
+    entry_packed.push_back(NeighborList::pack(i, 0));
+    if (!boundaries_.any()) continue;
+    codes.clear();
+    boundaries_.image_codes(p.x[i], reach, codes);
+    for (std::uint8_t code : codes) {
+      entry_x.push_back(boundaries_.transform(code).apply(p.x[i]));
+      entry_packed.push_back(NeighborList::pack(i, code));
+    }
+  }
+  grid_.fill(entry_x, entry_packed);
+
+  std::vector<int> block_of(n);
+  for (int b = 0; b < layout_.count; ++b)
+    for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) block_of[i] = b;
+
+  const bool exclude = settings_.neighbor.exclude_rigid_pairs;
+  std::vector<std::vector<std::uint32_t>> partners(layout_.count);
+  std::vector<std::uint32_t> count(n, 0);
+  const auto dims = grid_.dims();
+  parallel_.for_each(layout_.count, [&](std::size_t bk) {
+    const int b = static_cast<int>(bk);
+    const int next = layout_.next(b);
+    auto& out = partners[b];
+    out.clear();
+    for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
+      const Vec3 xi = p.x[i];
+      const double ri = p.radius[i];
+      const bool rigid_i = p.group[i] != Group::mobile;
+      int cx, cy, cz;
+      grid_.coordinates(grid_.cell_of(xi), cx, cy, cz);
+      const std::size_t before = out.size();
+      for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, dims[2] - 1); ++z)
+        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, dims[1] - 1); ++y)
+          for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, dims[0] - 1); ++x) {
+            const int c = grid_.index(x, y, z);
+            for (std::uint32_t e = grid_.cell_begin(c); e < grid_.cell_end(c); ++e) {
+              const std::uint32_t packed = grid_.packed(e);
+              const std::uint32_t j = NeighborList::slot_of(packed);
+              if (j == i) continue;
+              const int bj = block_of[j];
+              // Each pair once: within a block by slot, across blocks by the lower (owning) block.
+              if (!((bj == b && j > i) || bj == next)) continue;
+              if (exclude && rigid_i && p.group[j] != Group::mobile) continue;
+              const double cut = ri + p.radius[j] + skin;
+              if ((xi - grid_.position(e)).squaredNorm() < cut * cut) out.push_back(packed);
+            }
+          }
+      count[i] = static_cast<std::uint32_t>(out.size() - before);
+    }
+  });
+
+  NeighborList fresh;
+  fresh.offset.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) fresh.offset[i + 1] = fresh.offset[i] + count[i];
+  fresh.partner.reserve(fresh.offset[n]);
+  for (const auto& part : partners) fresh.partner.insert(fresh.partner.end(), part.begin(), part.end());
+  fresh.shear.assign(fresh.partner.size(), Vec3::Zero());
+  fresh.touching.assign(fresh.partner.size(), 0);
+  list_ = std::move(fresh);
+}
+
+void Simulation::transfer_history(const NeighborList& old_list, const std::vector<std::uint32_t>& new_to_old,
+                                  const std::vector<std::uint8_t>& remap_code) {
+  const auto& transforms = boundaries_.transforms();
+  parallel_.for_each(layout_.count, [&](std::size_t b) {
+    for (std::uint32_t i = layout_.begin(static_cast<int>(b)); i < layout_.end(static_cast<int>(b)); ++i) {
+      const std::uint32_t oi = new_to_old[i];
+      if (oi == kNoOldSlot) continue;
+      const ImageTransform& turn = transforms[remap_code[i]];
+      for (std::uint32_t e = list_.offset[i]; e < list_.offset[i + 1]; ++e) {
+        const std::uint32_t oj = new_to_old[NeighborList::slot_of(list_.partner[e])];
+        if (oj == kNoOldSlot) continue;
+        bool found = false;
+        Vec3 s = Vec3::Zero();
+        // The old owner may have been either particle; a history is held by its owner, in its frame.
+        for (std::uint32_t oe = old_list.offset[oi]; oe < old_list.offset[oi + 1]; ++oe)
+          if (old_list.touching[oe] && NeighborList::slot_of(old_list.partner[oe]) == oj) {
+            s = old_list.shear[oe];
+            found = true;
+            break;
+          }
+        if (!found)
+          for (std::uint32_t oe = old_list.offset[oj]; oe < old_list.offset[oj + 1]; ++oe)
+            if (old_list.touching[oe] && NeighborList::slot_of(old_list.partner[oe]) == oi) {
+              s = transforms[NeighborList::image_of(old_list.partner[oe])].unrotate(-old_list.shear[oe]);
+              found = true;
+              break;
+            }
+        if (!found) continue;
+        list_.shear[e] = turn.rotate(s);
+        list_.touching[e] = 1;
+      }
+    }
+  });
+}
+
+}  // namespace sfrdem

@@ -1,0 +1,77 @@
+#include "io/config.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace sfrdem::io {
+
+using nlohmann::json;
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path, "", "cannot open the file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  try {
+    return json::parse(text, nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::parse_error& e) {
+    // Turn the byte offset into a line and column.
+    std::size_t line = 1, column = 1;
+    for (std::size_t k = 0; k + 1 < e.byte && k < text.size(); ++k) {
+      if (text[k] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    std::string what = e.what();
+    const auto colon = what.rfind(": ");
+    if (colon != std::string::npos) what = what.substr(colon + 2);
+    throw ConfigError(path, "", "malformed JSON at line " + std::to_string(line) + ", column " +
+                                    std::to_string(column) + ": " + what);
+  }
+}
+
+const nlohmann::json& Config::at(const std::string& path) const {
+  const nlohmann::json* node = &root_;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node->is_object() || !node->contains(part)) throw ConfigError(file_, path, "missing (internal: key not declared)");
+    node = &(*node)[part];
+    if (dot == std::string::npos) return *node;
+    start = dot + 1;
+  }
+}
+
+bool Config::has(const std::string& path) const {
+  try {
+    at(path);
+    return true;
+  } catch (const ConfigError&) {
+    return false;
+  }
+}
+
+bool Config::is_null(const std::string& path) const { return at(path).is_null(); }
+double Config::number(const std::string& path) const { return at(path).get<double>(); }
+long long Config::integer(const std::string& path) const { return at(path).get<long long>(); }
+bool Config::boolean(const std::string& path) const { return at(path).get<bool>(); }
+std::string Config::text(const std::string& path) const { return at(path).get<std::string>(); }
+
+Vec3 Config::vector3(const std::string& path) const {
+  const nlohmann::json& v = at(path);
+  return Vec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+}
+
+std::array<bool, 3> Config::flags3(const std::string& path) const {
+  const nlohmann::json& v = at(path);
+  return {v[0].get<bool>(), v[1].get<bool>(), v[2].get<bool>()};
+}
+
+std::vector<double> Config::numbers(const std::string& path) const { return at(path).get<std::vector<double>>(); }
+
+}  // namespace sfrdem::io

@@ -1,0 +1,74 @@
+#include "io/results_folder.hpp"
+
+#include "io/atomic_file.hpp"
+#include "io/config.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+
+namespace sfrdem::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string now_utc() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buffer;
+}
+}  // namespace
+
+void prepare_results_folder(const std::string& dir, FolderMode mode, bool force) {
+  const bool exists = fs::exists(dir);
+  if (mode == FolderMode::resume) {
+    if (!exists || !fs::exists(fs::path(dir) / "manifest.json"))
+      throw ConfigError(dir, "", "--resume needs a results folder with a manifest.json");
+    return;
+  }
+  if (exists && !fs::is_directory(dir)) throw ConfigError(dir, "", "exists and is not a folder");
+  if (exists && !fs::is_empty(dir)) {
+    if (!force) {
+      std::string what = "holds earlier results";
+      if (fs::exists(fs::path(dir) / "manifest.json")) {
+        try {
+          const auto status = Manifest::read(dir).value("status", std::string("unknown"));
+          what = "holds a " + std::string(status == "finished" ? "finished" : "unfinished (" + status + ")") + " run";
+        } catch (const std::exception&) {
+        }
+      }
+      throw ConfigError(dir, "", what + "; use --force to overwrite it, --resume to continue it, or --out elsewhere");
+    }
+    for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
+  }
+  fs::create_directories(dir);
+}
+
+Manifest::Manifest(std::string dir, const BuildInfo& build, const std::string& input_file,
+                   const nlohmann::json& resolved)
+    : dir_(std::move(dir)) {
+  data_["program"] = "sfrdem";
+  data_["version"] = build.version;
+  data_["git_revision"] = build.git_revision;
+  data_["input_file"] = input_file;
+  data_["inputs"] = resolved;
+  data_["started"] = now_utc();
+  data_["status"] = "running";
+}
+
+void Manifest::set_status(const std::string& status) {
+  data_["status"] = status;
+  data_["updated"] = now_utc();
+}
+
+void Manifest::write() const {
+  write_atomically((fs::path(dir_) / "manifest.json").string(), [&](std::ostream& out) { out << data_.dump(2) << "\n"; });
+}
+
+nlohmann::json Manifest::read(const std::string& dir) {
+  return read_json_file((fs::path(dir) / "manifest.json").string());
+}
+
+}  // namespace sfrdem::io

@@ -1,0 +1,56 @@
+#include "scenarios/scenario.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace sfrdem::scenarios {
+
+namespace {
+std::map<std::string, ScenarioType>& types() {
+  static std::map<std::string, ScenarioType> registry;
+  return registry;
+}
+}  // namespace
+
+void ScenarioRegistry::add(ScenarioType type) {
+  const std::string name = type.name;
+  if (!types().emplace(name, std::move(type)).second) throw std::logic_error("scenario registered twice: " + name);
+}
+
+const ScenarioType* ScenarioRegistry::find(const std::string& name) {
+  const auto it = types().find(name);
+  return it == types().end() ? nullptr : &it->second;
+}
+
+std::vector<const ScenarioType*> ScenarioRegistry::all() {
+  std::vector<const ScenarioType*> out;
+  for (const auto& [name, type] : types()) out.push_back(&type);
+  return out;
+}
+
+LoadedScene load_scene(const nlohmann::json& input, const std::string& file) {
+  if (!input.is_object()) throw io::ConfigError(file, "", "a scene must be a JSON object");
+  auto known = [] {
+    std::string list;
+    for (const auto* t : ScenarioRegistry::all()) list += (list.empty() ? "" : ", ") + t->name;
+    return list;
+  };
+  if (!input.contains("scenario") || !input["scenario"].is_string())
+    throw io::ConfigError(file, "scenario", "missing; name one of: " + known());
+  const std::string name = input["scenario"].get<std::string>();
+  const ScenarioType* type = ScenarioRegistry::find(name);
+  if (!type) throw io::ConfigError(file, "scenario", "unknown scenario '" + name + "' (known: " + known() + ")");
+  nlohmann::json rest = input;
+  rest.erase("scenario");
+  nlohmann::json resolved = type->schema().resolve(rest, file);
+  resolved["scenario"] = name;
+  LoadedScene scene;
+  scene.type = type;
+  scene.config = io::Config(resolved, file);
+  scene.scenario = type->make(scene.config);
+  return scene;
+}
+
+LoadedScene load_scene_file(const std::string& file) { return load_scene(io::read_json_file(file), file); }
+
+}  // namespace sfrdem::scenarios

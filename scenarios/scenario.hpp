@@ -1,0 +1,59 @@
+#pragma once
+// A scenario is a scene the user names in JSON ("scenario": "box"). Each registers itself from its
+// own file with one ScenarioRegistration, giving its name, a one-line description, its schema (every
+// key with default, unit, range and documentation) and a factory; no central list names them.
+#include "io/config.hpp"
+#include "io/results_folder.hpp"
+#include "io/schema.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sfrdem::scenarios {
+
+struct RunOptions {
+  std::string output_dir;
+  int threads = 1;
+  bool resume = false;
+  io::BuildInfo build;
+  std::string input_file;
+};
+
+class Scenario {
+ public:
+  virtual ~Scenario() = default;
+  // Runs the scene, writing everything into options.output_dir (prepared by the caller).
+  virtual void run(const RunOptions& options, io::Manifest& manifest) = 0;
+};
+
+struct ScenarioType {
+  std::string name;
+  std::string description;
+  std::function<io::Schema()> schema;  // without the "scenario" key itself
+  std::function<std::unique_ptr<Scenario>(const io::Config&)> make;
+};
+
+class ScenarioRegistry {
+ public:
+  static void add(ScenarioType type);
+  static const ScenarioType* find(const std::string& name);
+  static std::vector<const ScenarioType*> all();  // sorted by name
+};
+
+struct ScenarioRegistration {
+  explicit ScenarioRegistration(ScenarioType type) { ScenarioRegistry::add(std::move(type)); }
+};
+
+// A scene read from JSON: its type, its validated configuration (defaults resolved, "scenario"
+// included) and the scenario object. Throws io::ConfigError for any bad input.
+struct LoadedScene {
+  const ScenarioType* type = nullptr;
+  io::Config config{nlohmann::json::object(), ""};
+  std::unique_ptr<Scenario> scenario;
+};
+LoadedScene load_scene(const nlohmann::json& input, const std::string& file);
+LoadedScene load_scene_file(const std::string& file);
+
+}  // namespace sfrdem::scenarios

@@ -1,0 +1,22 @@
+#pragma once
+// Pieces every scene uses: a Simulation from the shared engine keys, and particles from a lattice or
+// a LAMMPS file.
+#include "engine/simulation.hpp"
+#include "io/config.hpp"
+#include "io/schema.hpp"
+
+#include <memory>
+
+namespace sfrdem::scenarios {
+
+std::unique_ptr<Simulation> make_simulation(const io::Config& config, int threads);
+
+// Keys particles.* : source (lattice | lammps_data | lammps_dump), file, frozen_types, lattice.*.
+io::Schema particle_source_schema();
+// Adds the particles the configuration describes. Paths are relative to the JSON file's folder.
+void add_particles(const io::Config& config, Simulation& simulation);
+
+// Resolves a path given in a JSON file relative to that file's folder.
+std::string path_relative_to(const std::string& json_file, const std::string& path);
+
+}  // namespace sfrdem::scenarios

@@ -1,0 +1,5 @@
+# Stochastic Flow Rule predictions: pure numerics, Eigen only (no engine types).
+file(GLOB SFR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sfrdem_sfr ${SFR_SOURCES})
+target_include_directories(sfrdem_sfr PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(sfrdem_sfr PUBLIC Eigen3::Eigen PRIVATE sfrdem_options)

@@ -1,0 +1,22 @@
+# Tests are found by their names: every tests/<folder>/*_test.cpp joins that folder's test program.
+include(GoogleTest)
+
+function(sfrdem_test_folder folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(target sfrdem_${folder}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main sfrdem_options)
+  target_compile_definitions(${target} PRIVATE SFRDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                               SFRDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                               SFRDEM_BINARY="$<TARGET_FILE:sfrdem>")
+  add_dependencies(${target} sfrdem)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+endfunction()
+
+sfrdem_test_folder(engine sfrdem_engine)
+sfrdem_test_folder(sfr sfrdem_sfr)
+sfrdem_test_folder(io sfrdem_io sfrdem_engine)
+sfrdem_test_folder(scenarios sfrdem_scenarios)
