@@ -53,18 +53,19 @@ void HealthMonitor::check(const StepHealth& h, std::uint64_t step, double time, 
     fail(s.str());
   }
   if (limits_.ke_window_steps > 0) {
-    if (static_cast<int>(history_.size()) >= limits_.ke_window_steps) {
-      const double before = history_.front();
-      history_.pop_front();
-      const double floor = limits_.ke_floor_per_particle * static_cast<double>(particles);
-      if (h.kinetic_energy > floor && h.kinetic_energy > limits_.ke_growth_factor * before) {
-        std::ostringstream s;
-        s << "kinetic energy ran away: " << h.kinetic_energy << " now against " << before << " "
-          << limits_.ke_window_steps << " steps ago";
-        fail(s.str());
-      }
+    const auto window = static_cast<std::uint64_t>(limits_.ke_window_steps);
+    while (!window_.empty() && window_.front().step + window < step) window_.pop_front();
+    const double floor = limits_.ke_floor_per_particle * static_cast<double>(particles);
+    if (steps_seen_ >= window && !window_.empty() && h.kinetic_energy > floor &&
+        h.kinetic_energy > limits_.ke_growth_factor * window_.front().kinetic_energy) {
+      std::ostringstream s;
+      s << "kinetic energy ran away: " << h.kinetic_energy << " now, at most " << window_.front().kinetic_energy
+        << " in the previous " << limits_.ke_window_steps << " steps";
+      fail(s.str());
     }
-    history_.push_back(h.kinetic_energy);
+    while (!window_.empty() && window_.back().kinetic_energy <= h.kinetic_energy) window_.pop_back();
+    window_.push_back({step, h.kinetic_energy});
+    ++steps_seen_;
   }
 }
 

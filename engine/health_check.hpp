@@ -58,14 +58,29 @@ class HealthMonitor {
   // Throws PhysicsFailure on the first violated limit.
   void check(const StepHealth& h, std::uint64_t step, double time, std::size_t particles,
              const TimeStepContext& context);
-  void reset() { history_.clear(); }
+  void reset() {
+    window_.clear();
+    steps_seen_ = 0;
+  }
   // The recent kinetic energies are state: a resumed run must judge runaway exactly as before.
-  const std::deque<double>& history() const { return history_; }
-  void restore_history(std::deque<double> h) { history_ = std::move(h); }
+  struct Sample {
+    std::uint64_t step;
+    double kinetic_energy;
+  };
+  const std::deque<Sample>& window() const { return window_; }
+  std::uint64_t steps_seen() const { return steps_seen_; }
+  void restore(std::deque<Sample> window, std::uint64_t steps_seen) {
+    window_ = std::move(window);
+    steps_seen_ = steps_seen;
+  }
 
  private:
   HealthLimits limits_;
-  std::deque<double> history_;  // kinetic energy of the last ke_window_steps steps
+  // Candidates for the largest kinetic energy of the last ke_window_steps steps, decreasing from the
+  // front (a sliding-window maximum): a bounce, whose energy dips to zero at full compression, is
+  // judged against the energy before impact, not against the dip.
+  std::deque<Sample> window_;
+  std::uint64_t steps_seen_ = 0;
 };
 
 std::string describe_time_step(const TimeStepContext& context);

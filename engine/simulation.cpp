@@ -19,13 +19,15 @@ const char* integrator_name(Integrator integrator) {
 
 Simulation::Simulation(SimulationSettings settings)
     : settings_(std::move(settings)),
-      parallel_(settings_.threads, settings_.runtime),
+      parallel_(std::make_unique<Parallel>(settings_.threads, settings_.runtime)),
       monitor_(settings_.health) {
   if (!(settings_.dt > 0.0) || !std::isfinite(settings_.dt)) throw std::invalid_argument("dt must be positive");
   if (!(settings_.neighbor.skin >= 0.0)) throw std::invalid_argument("neighbour skin must be non-negative");
 }
 
 Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 void Simulation::add_wall(Wall wall) {
   if (initialised_) throw std::logic_error("walls must be added before initialise()");
@@ -158,7 +160,7 @@ void Simulation::initial_integrate() {
   const Vec3 spin = driven_.angular_velocity * axis;
   auto& p = particles_;
   tallies_.assign(layout_.count, BlockTally{});
-  parallel_.for_each(layout_.count, [&](std::size_t b) {
+  parallel_->for_each(layout_.count, [&](std::size_t b) {
     double max_disp = 0.0;
     for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
       switch (p.group[i]) {
@@ -201,7 +203,7 @@ void Simulation::compute_forces(bool update_history, bool integrate) {
     else compute_block_pairs<Law, false>(law, b);
   };
   const std::function<void(int)> finish = [&](int b) { finish_block(law, b, update_history, integrate); };
-  parallel_.run_blocks(layout_, pairs, finish);
+  parallel_->run_blocks(layout_, pairs, finish);
 }
 
 template <class Law, bool kUpdateHistory>

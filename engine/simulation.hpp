@@ -61,6 +61,8 @@ class Simulation {
  public:
   explicit Simulation(SimulationSettings settings);
   ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
 
   const SimulationSettings& settings() const { return settings_; }
   ParticleStore& particles() { return particles_; }
@@ -102,6 +104,11 @@ class Simulation {
   const StepHealth& last_health() const { return health_; }
   TimeStepContext time_step_context() const;
   double kinetic_energy() const;  // mobile particles, translation and rotation
+  // Energy stored in the contact springs (normal and tangential, pairs and walls). Exact for the
+  // normal springs; the tangential part is 1/2 k_t f |s|^2 with the current Hertz factor f.
+  double elastic_energy() const;
+  // Forces a neighbour rebuild (with re-sorting) at the next step.
+  void request_rebuild() { rebuild_needed_ = true; }
   std::size_t bytes_per_particle() const;
 
   // Exact binary state (particles, histories, lists, clocks): a restored simulation continues
@@ -128,7 +135,7 @@ class Simulation {
   int wall_slots_ = 0;
   std::vector<Vec3> wall_shear_;  // particle-major: wall_slots_ entries per particle
   DrivenMotion driven_;
-  Parallel parallel_;
+  std::unique_ptr<Parallel> parallel_;  // behind a pointer so that a Simulation can be moved
   BlockLayout layout_;
   CellGrid grid_;
   NeighborList list_;

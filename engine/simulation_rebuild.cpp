@@ -172,7 +172,7 @@ void Simulation::build_lists() {
   std::vector<std::vector<std::uint32_t>> partners(layout_.count);
   std::vector<std::uint32_t> count(n, 0);
   const auto dims = grid_.dims();
-  parallel_.for_each(layout_.count, [&](std::size_t bk) {
+  parallel_->for_each(layout_.count, [&](std::size_t bk) {
     const int b = static_cast<int>(bk);
     const int next = layout_.next(b);
     auto& out = partners[b];
@@ -217,7 +217,7 @@ void Simulation::build_lists() {
 void Simulation::transfer_history(const NeighborList& old_list, const std::vector<std::uint32_t>& new_to_old,
                                   const std::vector<std::uint8_t>& remap_code) {
   const auto& transforms = boundaries_.transforms();
-  parallel_.for_each(layout_.count, [&](std::size_t b) {
+  parallel_->for_each(layout_.count, [&](std::size_t b) {
     for (std::uint32_t i = layout_.begin(static_cast<int>(b)); i < layout_.end(static_cast<int>(b)); ++i) {
       const std::uint32_t oi = new_to_old[i];
       if (oi == kNoOldSlot) continue;

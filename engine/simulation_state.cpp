@@ -100,8 +100,9 @@ void Simulation::save_state(std::ostream& out) const {
   for (const auto& q : pending_insertions_) put_particle(out, q);
   put_vector(out, pending_removal_);
   put(out, stats_);
-  const std::vector<double> ke(monitor_.history().begin(), monitor_.history().end());
-  put_vector(out, ke);
+  const std::vector<HealthMonitor::Sample> window(monitor_.window().begin(), monitor_.window().end());
+  put_vector(out, window);
+  put(out, monitor_.steps_seen());
   if (!out) throw std::runtime_error("could not write the simulation state");
 }
 
@@ -148,9 +149,10 @@ void Simulation::load_state(std::istream& in) {
   get_vector(in, pending_removal_);
   removals_pending_ = std::find(pending_removal_.begin(), pending_removal_.end(), 1) != pending_removal_.end();
   stats_ = get<RunStatistics>(in);
-  std::vector<double> ke;
-  get_vector(in, ke);
-  monitor_.restore_history(std::deque<double>(ke.begin(), ke.end()));
+  std::vector<HealthMonitor::Sample> window;
+  get_vector(in, window);
+  const auto steps_seen = get<std::uint64_t>(in);
+  monitor_.restore(std::deque<HealthMonitor::Sample>(window.begin(), window.end()), steps_seen);
   const std::size_t n = p.id.size();
   if (p.x.size() != n || list_.offset.size() != n + 1 || wall_shear_.size() != n * wall_slots_ ||
       layout_.start.size() != static_cast<std::size_t>(layout_.count) + 1 || layout_.start.back() != n)

@@ -1,0 +1,61 @@
+// Results are bit-for-bit the same for any thread count and either thread runtime.
+#include "test_support.hpp"
+
+#include "engine/random.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace sfrdem::testing {
+namespace {
+
+// A dense, jittered packing settling under gravity onto a floor, periodic in x and y, with a frozen
+// bottom layer: many blocks, many contacts, histories and rebuilds.
+Simulation dense_packing(int threads, ThreadRuntime runtime) {
+  auto settings = hertz_settings();
+  settings.gravity = Vec3(0.3, 0.0, -1.0);
+  settings.threads = threads;
+  settings.runtime = runtime;
+  settings.neighbor.min_particles_per_block = 50;
+  Simulation s(settings);
+  Random random(3);
+  std::uint64_t id = 1;
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 40; ++i) {
+        const Vec3 x(0.5 + 1.02 * i + random.uniform(-0.01, 0.01), 0.5 + 1.0 * j, 0.5 + 0.99 * k);
+        auto p = sphere(id++, x, Vec3(random.uniform(-0.5, 0.5), random.uniform(-0.5, 0.5), 0.0));
+        if (k == 0) p.group = Group::frozen, p.v.setZero();
+        s.particles().add(p);
+      }
+  s.boundaries().set_periodic_box(Vec3::Zero(), Vec3(40.8, 10.0, 20.0), {true, true, false});
+  return s;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(T) * a.size()) == 0;
+}
+
+TEST(Determinism, OneTwoAndFourThreadsAgreeBitForBit) {
+  Simulation reference = dense_packing(1, ThreadRuntime::tbb);
+  reference.run(1000);
+  ASSERT_GT(reference.blocks().count, 4);
+  ASSERT_GT(reference.statistics().touching_pairs, 1000u);
+  for (auto runtime : {ThreadRuntime::tbb, ThreadRuntime::openmp})
+    for (int threads : {1, 2, 4}) {
+      Simulation s = dense_packing(threads, runtime);
+      s.run(1000);
+      const auto& a = reference.particles();
+      const auto& b = s.particles();
+      EXPECT_TRUE(same_bits(a.id, b.id)) << threads << " threads, " << thread_runtime_name(runtime);
+      EXPECT_TRUE(same_bits(a.x, b.x)) << threads << " threads, " << thread_runtime_name(runtime);
+      EXPECT_TRUE(same_bits(a.v, b.v)) << threads << " threads, " << thread_runtime_name(runtime);
+      EXPECT_TRUE(same_bits(a.omega, b.omega)) << threads << " threads, " << thread_runtime_name(runtime);
+      EXPECT_TRUE(same_bits(reference.neighbors().shear, s.neighbors().shear));
+    }
+}
+
+}  // namespace
+}  // namespace sfrdem::testing

@@ -1,0 +1,97 @@
+// Sphere-wall contacts: rolling friction, static overlaps and the orifice rim (dem.md §2.6, §2.8).
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace sfrdem::testing {
+namespace {
+
+TEST(WallContact, SlidingSphereEndsRollingAtFiveSevenths) {
+  // A sphere launched without spin on a mu = 0.5 floor slides until v = omega R; with I = 2/5 m R^2,
+  // angular momentum about the contact point gives v_final = 5/7 v0 (LAMMPS: 0.7151, a small spring
+  // oscillation remains, so we allow 0.002).
+  auto settings = hooke_settings();
+  settings.gravity = Vec3(0, 0, -1);
+  Simulation s(settings);
+  auto p = sphere(1, Vec3(0, 0, 0.5 - 5e-6), Vec3(1.0, 0, 0));
+  s.particles().add(p);
+  s.add_wall(plane_wall(Vec3::Zero(), Vec3::UnitZ(), settings.pair, "floor"));
+  s.initialise();
+  for (int k = 0; k < 40000; ++k) s.step();  // sliding lasts 2 v0/(7 mu g) = 0.57 tau
+  const double v = s.particles().v[0].x();
+  const double spin = s.particles().omega[0].y() * 0.5;  // no slip: v_x = omega_y R
+  EXPECT_NEAR(v, 5.0 / 7.0, 2e-3);
+  EXPECT_NEAR(spin, 5.0 / 7.0, 4e-3);
+}
+
+TEST(WallContact, RestingSphereOverlapsFloorByWeightOverStiffness) {
+  // Hooke: delta = m g / kn = 5e-6 d (LAMMPS: z = 0.499995). The damping settles the oscillation
+  // within a few tenths of tau (e-folding time 2/gamma_n = 0.04 tau).
+  auto settings = hooke_settings();
+  settings.gravity = Vec3(0, 0, -1);
+  Simulation s(settings);
+  s.particles().add(sphere(1, Vec3(0, 0, 0.5)));
+  s.add_wall(plane_wall(Vec3::Zero(), Vec3::UnitZ(), settings.pair, "floor"));
+  s.run(10000);
+  EXPECT_NEAR(0.5 - s.particles().x[0].z(), 1.0 / 2e5, 1e-10);
+}
+
+TEST(WallContact, RestingSphereHertzOverlap) {
+  // Silbert Hertz against a wall: m g = kn (delta/d)^(3/2) gives delta = 2.92e-4 d (dem.md §2.7).
+  auto settings = hertz_settings();
+  settings.gravity = Vec3(0, 0, -1);
+  Simulation s(settings);
+  // Hertz damping fades with the overlap (rate gamma_n sqrt(delta/d) ~ 1/tau here), so start close to
+  // rest and let it settle for 20 tau.
+  s.particles().add(sphere(1, Vec3(0, 0, 0.5 - 2.5e-4)));
+  s.add_wall(plane_wall(Vec3::Zero(), Vec3::UnitZ(),
+                        hertz_from_silbert({2e5, 2e5 * 2.0 / 7.0, 50.0, 0.0, 0.5}, kWallReferenceHertzRadius)));
+  s.run(200000);
+  EXPECT_NEAR(0.5 - s.particles().x[0].z(), std::pow(1.0 / 2e5, 2.0 / 3.0), 1e-8);
+}
+
+Wall slot_floor(const ContactCoefficients& c) {
+  Wall w;
+  w.name = "floor";
+  PlaneWall p;
+  p.hole = PlaneWall::Hole::slot;
+  p.hole_half_width = 3.0;
+  p.slot_across = Vec3::UnitX();
+  w.shape = p;
+  w.coefficients = c;
+  return w;
+}
+
+TEST(WallContact, OrificeLetsCentredSphereThroughAndRimStopsOthers) {
+  // dem.md §2.8 test 7: dropped above x = 0 the sphere falls through; above x = -10 and x = 3.2 it bounces.
+  auto settings = hooke_settings();
+  settings.gravity = Vec3(0, 0, -1);
+  for (double x0 : {0.0, -10.0, 3.2}) {
+    Simulation s(settings);
+    s.particles().add(sphere(1, Vec3(x0, 0, 2.0)));
+    s.add_wall(slot_floor(settings.pair));
+    s.run(30000);  // 3 tau: enough to fall 4.5 d
+    if (x0 == 0.0) EXPECT_LT(s.particles().x[0].z(), -1.0) << "x0 = " << x0;
+    else EXPECT_GT(s.particles().x[0].z(), 0.4) << "x0 = " << x0;
+  }
+}
+
+TEST(WallContact, RimPushesAlongTheLineFromTheEdge) {
+  // A sphere resting on the rim at x = 3 with its centre over the hole is pushed away from the edge
+  // line, not straight up: the force points from (3, 0) to the centre.
+  auto settings = hooke_settings();
+  Simulation s(settings);
+  const Vec3 centre(2.8, 0.0, 0.4);  // 0.447 d from the edge: overlap 0.053
+  s.particles().add(sphere(1, centre));
+  s.add_wall(slot_floor(settings.pair));
+  s.initialise();
+  const Vec3 f = s.particles().f[0];
+  const Vec3 expected_dir = (centre - Vec3(3.0, 0.0, 0.0)).normalized();
+  EXPECT_NEAR(f.normalized().dot(expected_dir), 1.0, 1e-12);
+  EXPECT_NEAR(f.norm(), settings.pair.kn * (0.5 - (centre - Vec3(3.0, 0.0, 0.0)).norm()), 1e-6);
+}
+
+}  // namespace
+}  // namespace sfrdem::testing
