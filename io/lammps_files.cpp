@@ -136,16 +136,24 @@ LammpsParticles read_lammps_data(const std::string& path) {
   return out;
 }
 
-LammpsParticles read_lammps_dump(const std::string& path) {
+int DumpTable::column(const std::string& name) const {
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (columns[k] == name) return static_cast<int>(k);
+  return -1;
+}
+
+std::vector<DumpTable> read_lammps_dump_tables(const std::string& path, std::size_t max_frames) {
   LineReader in(path);
-  LammpsParticles out;
+  std::vector<DumpTable> frames;
+  DumpTable frame;
   std::string line;
   long long atoms = -1;
-  while (in.next(line)) {
+  while (frames.size() < max_frames && in.next(line)) {
     const std::string s = trim(line);
     if (s == "ITEM: TIMESTEP") {
       if (!in.next(line)) in.fail("missing timestep");
-      out.timestep = std::stoll(line);
+      frame = DumpTable{};
+      frame.timestep = std::stoll(line);
     } else if (s == "ITEM: NUMBER OF ATOMS") {
       if (!in.next(line)) in.fail("missing atom count");
       atoms = std::stoll(line);
@@ -153,50 +161,60 @@ LammpsParticles read_lammps_dump(const std::string& path) {
       for (int a = 0; a < 3; ++a) {
         if (!in.next(line)) in.fail("missing box bounds");
         std::istringstream r(line);
-        r >> out.box_lo[a] >> out.box_hi[a];
+        r >> frame.box_lo[a] >> frame.box_hi[a];
       }
     } else if (s.rfind("ITEM: ATOMS", 0) == 0) {
       if (atoms < 0) in.fail("ATOMS before NUMBER OF ATOMS");
       std::istringstream header(s.substr(11));
-      std::map<std::string, int> column;
       std::string name;
-      int n = 0;
-      while (header >> name) column[name] = n++;
-      auto col = [&](const std::string& a, const std::string& b = "") {
-        if (column.count(a)) return column[a];
-        if (!b.empty() && column.count(b)) return column[b];
-        return -1;
-      };
-      const int cid = col("id"), cx = col("x"), cy = col("y"), cz = col("z");
-      const int cr = col("radius"), cd = col("diameter"), ctype = col("type");
-      const int cvx = col("vx"), cvy = col("vy"), cvz = col("vz");
-      const int cwx = col("omegax", "wx"), cwy = col("omegay", "wy"), cwz = col("omegaz", "wz");
-      const int cm = col("mass"), cdens = col("density");
-      if (cid < 0 || cx < 0 || cy < 0 || cz < 0 || (cr < 0 && cd < 0))
-        in.fail("the ATOMS columns must include id, x, y, z and radius or diameter");
-      std::vector<double> value(n);
+      while (header >> name) frame.columns.push_back(name);
+      const std::size_t n = frame.columns.size();
+      frame.rows.assign(atoms, std::vector<double>(n));
       for (long long k = 0; k < atoms; ++k) {
         if (!in.next(line)) in.fail("the ATOMS section ends early");
         std::istringstream r(line);
-        for (int c = 0; c < n; ++c)
-          if (!(r >> value[c])) in.fail("too few columns");
-        ParticleState p;
-        p.id = static_cast<std::uint64_t>(value[cid]);
-        p.x = Vec3(value[cx], value[cy], value[cz]);
-        if (cvx >= 0 && cvy >= 0 && cvz >= 0) p.v = Vec3(value[cvx], value[cvy], value[cvz]);
-        if (cwx >= 0 && cwy >= 0 && cwz >= 0) p.omega = Vec3(value[cwx], value[cwy], value[cwz]);
-        p.radius = cr >= 0 ? value[cr] : 0.5 * value[cd];
-        if (!(p.radius > 0.0)) in.fail("radius must be positive");
-        const double d = 2.0 * p.radius;
-        const double density = cdens >= 0 ? value[cdens] : 6.0 / kPi;
-        p.mass = cm >= 0 ? value[cm] : density * kPi / 6.0 * d * d * d;
-        out.particles.push_back(p);
-        out.type.push_back(ctype >= 0 ? static_cast<int>(value[ctype]) : 1);
+        for (std::size_t c = 0; c < n; ++c)
+          if (!(r >> frame.rows[k][c])) in.fail("too few columns");
       }
-      return out;
+      frames.push_back(std::move(frame));
     }
   }
-  in.fail("no ITEM: ATOMS section");
+  if (frames.empty()) in.fail("no ITEM: ATOMS section");
+  return frames;
+}
+
+LammpsParticles read_lammps_dump(const std::string& path) {
+  const DumpTable t = read_lammps_dump_tables(path, 1).front();
+  auto col = [&](const std::string& a, const std::string& b = "") {
+    const int k = t.column(a);
+    return k >= 0 || b.empty() ? k : t.column(b);
+  };
+  const int cid = col("id"), cx = col("x"), cy = col("y"), cz = col("z");
+  const int cr = col("radius"), cd = col("diameter"), ctype = col("type");
+  const int cvx = col("vx"), cvy = col("vy"), cvz = col("vz");
+  const int cwx = col("omegax", "wx"), cwy = col("omegay", "wy"), cwz = col("omegaz", "wz");
+  const int cm = col("mass"), cdens = col("density");
+  if (cid < 0 || cx < 0 || cy < 0 || cz < 0 || (cr < 0 && cd < 0))
+    throw std::runtime_error(path + ": the ATOMS columns must include id, x, y, z and radius or diameter");
+  LammpsParticles out;
+  out.timestep = t.timestep;
+  out.box_lo = t.box_lo;
+  out.box_hi = t.box_hi;
+  for (const auto& value : t.rows) {
+    ParticleState p;
+    p.id = static_cast<std::uint64_t>(value[cid]);
+    p.x = Vec3(value[cx], value[cy], value[cz]);
+    if (cvx >= 0 && cvy >= 0 && cvz >= 0) p.v = Vec3(value[cvx], value[cvy], value[cvz]);
+    if (cwx >= 0 && cwy >= 0 && cwz >= 0) p.omega = Vec3(value[cwx], value[cwy], value[cwz]);
+    p.radius = cr >= 0 ? value[cr] : 0.5 * value[cd];
+    if (!(p.radius > 0.0)) throw std::runtime_error(path + ": radius must be positive (atom " + std::to_string(p.id) + ")");
+    const double d = 2.0 * p.radius;
+    const double density = cdens >= 0 ? value[cdens] : 6.0 / kPi;
+    p.mass = cm >= 0 ? value[cm] : density * kPi / 6.0 * d * d * d;
+    out.particles.push_back(p);
+    out.type.push_back(ctype >= 0 ? static_cast<int>(value[ctype]) : 1);
+  }
+  return out;
 }
 
 void write_lammps_dump(std::ostream& out, const DumpFrame& frame, const ParticleStore& p) {

@@ -5,6 +5,7 @@
 #include "engine/particle_store.hpp"
 
 #include <array>
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -24,6 +25,16 @@ LammpsParticles read_lammps_data(const std::string& path);
 // radius or diameter are required; type, vx.., omegax.. or wx.., mass or density are optional).
 // Without a mass column, the mass is that of a sphere of density 6/pi (m = 1 for d = 1).
 LammpsParticles read_lammps_dump(const std::string& path);
+
+// Every frame of a text dump as a table: the ATOMS column names and one row of numbers per atom.
+struct DumpTable {
+  long long timestep = 0;
+  Vec3 box_lo = Vec3::Zero(), box_hi = Vec3::Zero();
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  int column(const std::string& name) const;  // -1 when absent
+};
+std::vector<DumpTable> read_lammps_dump_tables(const std::string& path, std::size_t max_frames = SIZE_MAX);
 
 struct DumpFrame {
   long long timestep;
