@@ -31,8 +31,9 @@ if(SFRDEM_NATIVE)
   target_compile_options(sfrdem_options INTERFACE -march=native)
 endif()
 if(SFRDEM_SANITIZE)
+  # -O1 keeps the physics tests fast enough under the sanitizers.
   target_compile_options(sfrdem_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                  -fno-sanitize-recover=undefined)
+                                                  -fno-sanitize-recover=undefined -O1)
   target_link_options(sfrdem_options INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Runs the whole test suite: every test of the Release build in build/, then the same tests built
+# with AddressSanitizer and UndefinedBehaviorSanitizer (Debug) in build-sanitize/.
+# Run tools/setup.sh first (it installs the packages and makes build/).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc 2>/dev/null || echo 2)
+
+echo "== Release tests (build/)"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build build -j "$jobs"
+ctest --test-dir build --output-on-failure -j "$jobs"
+
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer tests (build-sanitize/)"
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DSFRDEM_SANITIZE=ON -DSFRDEM_BUILD_BENCH=OFF > /dev/null
+cmake --build build-sanitize -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-sanitize --output-on-failure -j "$jobs" --timeout 1500

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Sets up sfrdem on a fresh Debian 12 machine and runs the small default scene:
+#   1. installs every package the build, tests, benchmarks and plots need (apt; needs root or sudo);
+#   2. configures a Release build into build/ and builds it;
+#   3. runs examples/box-small.json (unless --no-run) and prints where its results are.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+run_scene=1
+for arg in "$@"; do
+  case "$arg" in
+    --no-run) run_scene=0 ;;
+    *) echo "usage: tools/setup.sh [--no-run]" >&2; exit 2 ;;
+  esac
+done
+
+packages=(
+  build-essential cmake git ca-certificates pkg-config
+  libeigen3-dev libtbb-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libcli11-dev zlib1g-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-matplotlib python3-numpy
+  lammps
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j "$jobs"
+
+if [ "$run_scene" -eq 1 ]; then
+  ./build/sfrdem run examples/box-small.json --out results/box-small --force
+fi
