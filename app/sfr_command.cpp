@@ -54,7 +54,7 @@ struct ModelArguments {
   std::string imbalance_force = "deviatoric";
   std::string influence = "gaussian";
   double sw = not_given;
-  double cutoff = 4.0;
+  double cutoff = std::numeric_limits<double>::infinity();
   double disc_diameter = not_given;
   std::string out;
 };
@@ -71,11 +71,12 @@ void add_model_options(CLI::App& command, ModelArguments& a) {
       ->capture_default_str();
   command.add_option("--influence", a.influence,
                      "influence function: " + sfr::allowed_values<sfr::InfluenceKind>() +
-                         " (normalised Gaussian truncated at --sw-cutoff, or uniform disc)")
+                         " (normalised Gaussian, optionally truncated by --sw-cutoff, or uniform disc)")
       ->capture_default_str();
   command.add_option("--sw", a.sw, "Gaussian influence width (standard deviation) in d, > 0 (default Ls/4)");
-  command.add_option("--sw-cutoff", a.cutoff, "Gaussian truncation radius in units of sw, > 0 ('inf': none)")
-      ->capture_default_str();
+  command.add_option("--sw-cutoff", a.cutoff,
+                     "Gaussian truncation radius in units of sw, > 0; the truncated kernel is renormalised "
+                     "(default inf: the exact Gaussian)");
   command.add_option("--disc-diameter", a.disc_diameter, "disc influence diameter in d, > 0 (default Ls)");
   command.add_option("--out", a.out, "folder for the CSV and JSON results (created; files replaced atomically)");
 }
@@ -104,8 +105,8 @@ std::string fixed(double value, int digits) {
 
 std::string describe_influence(const sfr::InfluenceOptions& o) {
   if (o.kind == sfr::InfluenceKind::disc) return std::string("disc of diameter ") + fixed(o.disc_diameter, 3) + " d";
-  return std::string("Gaussian sw = ") + fixed(o.sw, 3) + " d, cut at " +
-         (std::isfinite(o.cutoff) ? fixed(o.cutoff, 2) + " sw" : std::string("infinity"));
+  return std::string("Gaussian sw = ") + fixed(o.sw, 3) + " d" +
+         (std::isfinite(o.cutoff) ? std::string(", truncated at ") + fixed(o.cutoff, 2) + " sw" : std::string());
 }
 
 // --- couette -------------------------------------------------------------------------------------------
@@ -156,7 +157,7 @@ void run_couette(const CouetteArguments& a) {
             << "  drift " << sfr::to_string(p.drift.rule) << " / " << sfr::to_string(p.drift.imbalance_force)
             << "; influence " << describe_influence(p.influence) << "; overlap R_o " << fixed(p.overlap, 3) << " d\n"
             << "  half-width b (d), fit of ln v over " << fixed(p.fit_window.lo, 2) << ".." << fixed(p.fit_window.hi, 2)
-            << " d, samples every " << fixed(p.sample_spacing, 3) << " d:\n"
+            << " d, at the centres of " << fixed(p.sample_spacing, 3) << " d bins:\n"
             << "                 linear   angular\n"
             << "    raw U        " << fixed(prediction.raw_fit_linear.half_width, 4) << "   "
             << fixed(prediction.raw_fit_angular.half_width, 4) << "\n"
@@ -194,12 +195,14 @@ void add_couette(CLI::App& sfr) {
       ->capture_default_str();
   couette->add_option("--overlap", args->overlap,
                       "distance R_o at which a spot overlaps a wall, in d, in [0, (rout-rin)/2) (default Ls/2)");
-  couette->add_option("--dr", args->spacing, "profile sample spacing in d (the fit uses these samples)")
+  couette->add_option("--dr", args->spacing,
+                      "profile bin width in d, dividing rout - rin: samples at the bin centres rin + dr/2, "
+                      "rin + 3dr/2, ... like the DEM's d/2 bins; the fits use them")
       ->capture_default_str();
   couette->footer(
-      "Default fit window: [rin + 5, min(rin + 18, rout - 2)] d. This is the thesis window 45..58 d for rin = 40, "
-      "rout = 60 and 35..48 d for rin = 30, rout = 50: it starts past the flattened region next to the rotating "
-      "wall and keeps to the 13 d beyond it where the DEM velocity is still measurable.\n"
+      "Default fit window: rin + 5 < r < min(rin + 18, rout - 2) (d). This is the thesis window 45 < r < 58 for "
+      "rin = 40, rout = 60 and 35 < r < 48 for rin = 30, rout = 50: it starts past the flattened region next to "
+      "the rotating wall and keeps to the 13 d beyond it where the DEM velocity is still measurable.\n"
       "Velocities are normalised by the inner wall speed v_w; the stress by p(rin) = 1.");
   couette->callback([args] { run_couette(*args); });
 }

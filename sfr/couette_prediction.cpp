@@ -14,12 +14,12 @@ namespace {
 
 constexpr double degree = std::numbers::pi / 180.0;
 
-std::vector<double> sample_points(double r_in, double r_out, double spacing) {
-  const double count = (r_out - r_in) / spacing;
-  const auto intervals = static_cast<std::size_t>(std::floor(count + 1e-9));
-  std::vector<double> r;
-  for (std::size_t k = 0; k <= intervals; ++k) r.push_back(r_in + spacing * static_cast<double>(k));
-  if (r_out - r.back() > 1e-9 * spacing) r.push_back(r_out);
+// Centres of bins of width `spacing` tiling [r_in, r_out], as the d/2 bins of the DEM probe: no sample sits
+// on a fit-window end, so the protocol is the same whichever way the window's ends are read.
+std::vector<double> bin_centres(double r_in, double r_out, double spacing) {
+  const auto bins = static_cast<std::size_t>(std::llround((r_out - r_in) / spacing));
+  std::vector<double> r(bins);
+  for (std::size_t k = 0; k < bins; ++k) r[k] = r_in + spacing * (static_cast<double>(k) + 0.5);
   return r;
 }
 
@@ -58,6 +58,12 @@ void validate(const CouetteParams& params) {
   if (!(params.sample_spacing > 0.0) || !(params.sample_spacing <= params.r_out - params.r_in)) {
     throw ParameterError("sample_spacing", std::string("must lie in (0, r_out - r_in], got ") + format_number(params.sample_spacing));
   }
+  const double bins = (params.r_out - params.r_in) / params.sample_spacing;
+  if (std::abs(bins - std::round(bins)) > 1e-9 * bins) {
+    throw ParameterError("sample_spacing", std::string("must divide the gap r_out - r_in = ") +
+                                               format_number(params.r_out - params.r_in) + ", got " +
+                                               format_number(params.sample_spacing));
+  }
   const double overlap = std::isnan(params.overlap) ? params.Ls / 2.0 : params.overlap;
   if (!(overlap >= 0.0 && 2.0 * overlap < params.r_out - params.r_in)) {
     throw ParameterError("overlap", std::string("must lie in [0, (r_out - r_in)/2) = [0, ") +
@@ -76,8 +82,8 @@ void validate(const CouetteParams& params) {
     throw ParameterError("fit_window", text + " lies outside the gap [" + format_number(params.r_in) + ", " +
                                            format_number(params.r_out) + "]");
   }
-  if (!(window.hi - window.lo >= params.sample_spacing)) {
-    throw ParameterError("fit_window", text + " holds fewer than two profile points at spacing " +
+  if (!(window.hi - window.lo >= 2.0 * params.sample_spacing)) {
+    throw ParameterError("fit_window", text + " holds fewer than two bin centres at spacing " +
                                            format_number(params.sample_spacing));
   }
 }
@@ -96,14 +102,24 @@ CouetteParams resolve(const CouetteParams& params) {
   return out;
 }
 
-CouettePrediction couette_prediction(const CouetteParams& input) {
+CouettePrediction couette_prediction(const CouetteParams& params) {
+  const CouetteParams resolved = resolve(params);
+  return couette_prediction(resolved, bin_centres(resolved.r_in, resolved.r_out, resolved.sample_spacing));
+}
+
+CouettePrediction couette_prediction(const CouetteParams& input, const std::vector<double>& r) {
   CouettePrediction out;
   out.params = resolve(input);
   const CouetteParams& p = out.params;
+  for (double position : r) {
+    if (!(position >= p.r_in && position <= p.r_out)) {
+      throw ParameterError("positions", std::string("every sample must lie in the gap [") + format_number(p.r_in) +
+                                            ", " + format_number(p.r_out) + "], got " + format_number(position));
+    }
+  }
   const CouetteStress stress(p.phi_deg * degree, p.r_in);
   const CouetteSpotDensity density(stress, p.r_out, {p.Ls, p.dt}, p.drift);
   const InfluenceFunction influence = InfluenceFunction::from_options(p.influence, p.Ls);
-  const std::vector<double> r = sample_points(p.r_in, p.r_out, p.sample_spacing);
 
   out.raw_linear = make_profile(r, "v_theta/v_w");
   for (std::size_t i = 0; i < r.size(); ++i) {

@@ -22,7 +22,7 @@ struct CouetteParams {
   DriftOptions drift;
   InfluenceOptions influence;
   double overlap = std::numeric_limits<double>::quiet_NaN();  // R_o of §5.7; NaN: Ls/2
-  double sample_spacing = 0.5;                                // profile points r_in, r_in + dr, ..., r_out
+  double sample_spacing = 0.5;  // profile bin width dr: samples at the centres r_in + dr/2, r_in + 3dr/2, ...
   FitWindow fit_window{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   FitQuantity fit_quantity = FitQuantity::linear;
   WallHypothesis wall = WallHypothesis::H1;  // the hypothesis reported by default; both are computed
@@ -72,6 +72,10 @@ struct CouettePrediction {
   double half_width() const { return chosen().fit(params.fit_quantity).half_width; }
 };
 
+// Profiles at the centres of bins of width dr = params.sample_spacing tiling the gap (the DEM probe's
+// d/2 bins by default), which the half-width fits use.
 CouettePrediction couette_prediction(const CouetteParams& params);
+// Profiles at the given radii (e.g. the bin centres of a DEM probe), each in [r_in, r_out].
+CouettePrediction couette_prediction(const CouetteParams& params, const std::vector<double>& positions);
 
 }  // namespace sfr

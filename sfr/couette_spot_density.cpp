@@ -19,9 +19,7 @@ CouetteSpotDensity::CouetteSpotDensity(const CouetteStress& stress, double r_max
     throw ParameterError("r_out", std::string("must exceed r_in = ") + format_number(stress.inner_radius()) + ", got " +
                                       format_number(r_max));
   }
-  const Eigen::Vector2d wall = direction_at_angle(stress.wall_angle());
-  wall_azimuthal_drift_ = wall.y();
-  if (!(std::abs(wall_azimuthal_drift_) > 1e-12)) {
+  if (!(std::abs(direction_at_angle(stress.wall_angle()).y()) > 1e-12)) {
     throw std::domain_error(std::string("CouetteSpotDensity: drift rule ") + to_string(options.rule) +
                             " gives no azimuthal drift at the inner wall, so it cannot drive the flow");
   }
@@ -58,6 +56,9 @@ CouetteSpotDensity::CouetteSpotDensity(const CouetteStress& stress, double r_max
     // Both series reach their rounding floor (~1e-15 of the largest coefficient) near degree 32.
     if ((psi_series_.tail() < 1e-13 && log_density_series_.tail() < 1e-13) || degree >= 512) break;
   }
+  // Normalise with the series' own wall values, so that rho(r_in) = rho_in and U(r_in) = 1 exactly.
+  log_density_wall_ = log_density_series_(0.0);
+  wall_azimuthal_drift_ = direction_at_angle(psi_series_(0.0)).y();
 }
 
 Eigen::Vector2d CouetteSpotDensity::direction_at_angle(double psi_star) const {
@@ -86,12 +87,14 @@ double CouetteSpotDensity::tilt(double r) const {
   return std::atan2(-d.y(), -d.x());
 }
 
-double CouetteSpotDensity::log_density(double r) const { return log_density_series_(variable(r)); }
+double CouetteSpotDensity::log_density(double r) const {
+  return log_density_series_(variable(r)) - log_density_wall_;
+}
 
 double CouetteSpotDensity::velocity(double r) const {
   const double s = variable(r);
   const double azimuthal = direction_at_angle(psi_series_(s)).y();
-  return azimuthal / wall_azimuthal_drift_ * std::exp(log_density_series_(s));
+  return azimuthal / wall_azimuthal_drift_ * std::exp(log_density_series_(s) - log_density_wall_);
 }
 
 }  // namespace sfr

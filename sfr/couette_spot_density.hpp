@@ -47,7 +47,8 @@ class CouetteSpotDensity {
   double r_max_;
   SpotCoefficients spots_;
   DriftOptions options_;
-  double wall_azimuthal_drift_;
+  double wall_azimuthal_drift_ = 0.0;
+  double log_density_wall_ = 0.0;
   ChebyshevSeries psi_series_;
   ChebyshevSeries log_density_series_;
 };

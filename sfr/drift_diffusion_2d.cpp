@@ -315,6 +315,9 @@ DriftDiffusionSolution solve_drift_diffusion(const DriftDiffusionProblem& proble
   const auto value = [&](std::size_t i, std::size_t j) { return rho[grid.index(i, j)]; };
   out.flux1 = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n1 + 1), static_cast<Eigen::Index>(n2));
   out.flux2 = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n1), static_cast<Eigen::Index>(n2 + 1));
+  // The largest one-sided transport through any face (drift or diffusion alone): the scale against which
+  // the net imbalance of a cell is judged, also when the net fluxes themselves vanish.
+  double transport = 0.0;
   for (std::size_t j = 0; j < n2; ++j) {
     for (std::size_t f = 0; f <= n1; ++f) {
       const auto fi = static_cast<Eigen::Index>(f);
@@ -322,6 +325,7 @@ DriftDiffusionSolution solve_drift_diffusion(const DriftDiffusionProblem& proble
       const double from_left = f > 0 ? left1(fi, fj) * value(f - 1, j) : 0.0;
       const double from_right = f < n1 ? right1(fi, fj) * value(f, j) : 0.0;
       double flux = from_left - from_right;
+      transport = std::max(transport, (std::abs(from_left) + std::abs(from_right)) * grid.area1(problem.faces1[f], j));
       const GridSide& side = f == 0 ? problem.low1 : problem.high1;
       if ((f == 0 || f == n1) && side.condition == SideCondition::inflow) {
         const double q = side.inflow(problem.faces2[j], problem.faces2[j + 1]) / grid.area1(problem.faces1[f], j);
@@ -336,11 +340,15 @@ DriftDiffusionSolution solve_drift_diffusion(const DriftDiffusionProblem& proble
       const auto fj = static_cast<Eigen::Index>(f);
       double flux;
       if (periodic2 && (f == 0 || f == n2)) {
-        flux = left2(fi, 0) * value(i, n2 - 1) - right2(fi, 0) * value(i, 0);
+        const double from_left = left2(fi, 0) * value(i, n2 - 1);
+        const double from_right = right2(fi, 0) * value(i, 0);
+        flux = from_left - from_right;
+        transport = std::max(transport, (std::abs(from_left) + std::abs(from_right)) * grid.area2(i));
       } else {
         const double from_left = f > 0 ? left2(fi, fj) * value(i, f - 1) : 0.0;
         const double from_right = f < n2 ? right2(fi, fj) * value(i, f) : 0.0;
         flux = from_left - from_right;
+        transport = std::max(transport, (std::abs(from_left) + std::abs(from_right)) * grid.area2(i));
         const GridSide& side = f == 0 ? problem.low2 : problem.high2;
         if ((f == 0 || f == n2) && side.condition == SideCondition::inflow) {
           const double q = side.inflow(problem.faces1[i], problem.faces1[i + 1]) / grid.area2(i);
@@ -352,7 +360,6 @@ DriftDiffusionSolution solve_drift_diffusion(const DriftDiffusionProblem& proble
   }
   // Discrete conservation check.
   double worst = 0.0;
-  double transport = 0.0;
   for (std::size_t j = 0; j < n2; ++j) {
     for (std::size_t i = 0; i < n1; ++i) {
       const auto ii = static_cast<Eigen::Index>(i);
@@ -360,9 +367,7 @@ DriftDiffusionSolution solve_drift_diffusion(const DriftDiffusionProblem& proble
       const double out1 = out.flux1(ii + 1, jj) * grid.area1(problem.faces1[i + 1], j) -
                           out.flux1(ii, jj) * grid.area1(problem.faces1[i], j);
       const double out2 = (out.flux2(ii, jj + 1) - out.flux2(ii, jj)) * grid.area2(i);
-      worst = std::max(worst, std::abs(out1 + out2));
-      transport = std::max({transport, std::abs(out.flux1(ii, jj)) * grid.area1(problem.faces1[i], j),
-                            std::abs(out.flux2(ii, jj)) * grid.area2(i)});
+      worst = std::max(worst, std::abs(out1 + out2));  // inflow faces already carry their flux
     }
   }
   out.balance_residual = transport > 0.0 ? worst / transport : worst;

@@ -1,8 +1,11 @@
 #pragma once
 // The influence function w that spreads a spot's motion over the particles around it (sfr.md §3.5, S2):
 //     u(x) = Integral w(|x - x'|) u*(x') dA'
-// Gaussian (default): w ~ exp(-rho^2 / 2 sw^2) for rho <= cutoff*sw, zero beyond, normalised to unit mass
-// over the plane (so a uniform field is left unchanged; cutoff = infinity gives the plain Gaussian).
+// Gaussian (default): w = exp(-rho^2 / 2 sw^2) / (2 pi sw^2), the plain normalised Gaussian, evaluated
+// exactly (cutoff = infinity, the default). A finite cutoff truncates it at cutoff*sw and renormalises it
+// to unit mass, so that a uniform field is still left unchanged. The plain Gaussian is the default rather
+// than sfr.md's "truncated at 4 sw": the spec's own §5.7 values were computed with the untruncated kernel
+// and the truncation (a 3e-4 mass change) was only ever a numerical convenience.
 // Disc: uniform over a disc of the given diameter.
 //
 // Three exact reductions are provided, one per use:
@@ -22,7 +25,7 @@ namespace sfr {
 struct InfluenceOptions {
   InfluenceKind kind = InfluenceKind::gaussian;
   double sw = std::numeric_limits<double>::quiet_NaN();             // Gaussian standard deviation; NaN: Ls/4
-  double cutoff = 4.0;                                              // Gaussian truncation radius in units of sw
+  double cutoff = std::numeric_limits<double>::infinity();          // Gaussian truncation radius in units of sw
   double disc_diameter = std::numeric_limits<double>::quiet_NaN();  // NaN: Ls
 };
 

@@ -11,11 +11,13 @@
 
 namespace sfr {
 
-// Closed interval of positions [lo, hi] in d; points within 1e-9 d of an end count as inside.
+// Open interval of positions lo < x < hi in d, as the thesis writes its window "45 d < r < 58 d"; a
+// sample within 1e-9 d of an end is left out. (For d/2 bins the centres never sit on the ends; for SFR
+// samples at r_in + k/2 it matters under H1, whose outer overlap layer starts exactly at 58 d.)
 struct FitWindow {
   double lo = 0.0;
   double hi = 0.0;
-  bool contains(double x) const { return x >= lo - 1e-9 && x <= hi + 1e-9; }
+  bool contains(double x) const { return x > lo + 1e-9 && x < hi - 1e-9; }
 };
 
 struct LineFit {
