@@ -156,7 +156,7 @@ void run_couette(const CouetteArguments& a) {
             << " d, phi " << fixed(p.phi_deg, 2) << " deg, Ls " << fixed(p.Ls, 3) << " d\n"
             << "  drift " << sfr::to_string(p.drift.rule) << " / " << sfr::to_string(p.drift.imbalance_force)
             << "; influence " << describe_influence(p.influence) << "; overlap R_o " << fixed(p.overlap, 3) << " d\n"
-            << "  half-width b (d), fit of ln v over " << fixed(p.fit_window.lo, 2) << ".." << fixed(p.fit_window.hi, 2)
+            << "  half-width b (d), fit of ln v over " << fixed(p.fit_window.lo, 2) << " < r < " << fixed(p.fit_window.hi, 2)
             << " d, at the centres of " << fixed(p.sample_spacing, 3) << " d bins:\n"
             << "                 linear   angular\n"
             << "    raw U        " << fixed(prediction.raw_fit_linear.half_width, 4) << "   "

@@ -25,6 +25,7 @@ std::vector<double> bin_centres(double r_in, double r_out, double spacing) {
 
 Profile make_profile(const std::vector<double>& r, std::string quantity) {
   Profile profile;
+  // Strings are built, not assigned from literals: GCC 12 -O3 reports a false -Wrestrict on the latter.
   profile.coordinate = std::string(1, 'r');
   profile.quantity = std::move(quantity);
   profile.position = r;

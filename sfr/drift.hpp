@@ -50,7 +50,7 @@ struct DriftDirection {
 DriftDirection drift_direction(const SokolovskiiStress& stress, double phi, const Eigen::Vector2d& pressure_gradient,
                                const Eigen::Vector2d& body_force, const DriftOptions& options);
 
-// The drift field D1(x) of a stress field.
+// The drift field D1(x) of a stress field (which must outlive it).
 class DriftField {
  public:
   DriftField(const StressField& stress, SpotCoefficients spots, DriftOptions options)

@@ -103,6 +103,7 @@ SiloPrediction silo_prediction(const SiloParams& input) {
   for (double z : p.heights) {
     SiloHeightPrediction h;
     h.z = z;
+    // Built, not assigned from literals: GCC 12 -O3 reports a false -Wrestrict on the latter.
     h.raw.coordinate = std::string(1, 'x');
     h.raw.quantity = std::string("v_down/Q");
     for (std::size_t i = 0; i < bins; ++i) h.raw.position.push_back(0.5 * (edges[i] + edges[i + 1]));

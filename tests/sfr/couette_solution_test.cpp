@@ -93,18 +93,17 @@ TEST(CouetteSolution, HalfWidthIsNearTheDriftDiffusionLength) {
 }
 
 TEST(CouetteSolution, AlternativeDriftRulesGiveTheQuotedRanges) {
-  // sfr.md §3.4 quotes the ranges over phi = 20..30 deg (Ls = 3 d). Its rounding convention for these
-  // is not stated, so the ends are matched within one unit of the last digit.
+  // sfr.md §3.4: the ends of the half-width ranges over phi = 20..30 deg (Ls = 3 d), to the digits given.
   using sfr::DriftRule;
   const auto b = [](double phi, DriftRule rule) { return raw_half_width(3.0, phi, 40, 60, sfr::FitQuantity::linear, rule); };
-  EXPECT_NEAR(b(20, DriftRule::slip_projection), 1.019, 1e-3);
-  EXPECT_NEAR(b(30, DriftRule::slip_projection), 1.059, 1e-3);
-  EXPECT_NEAR(b(20, DriftRule::principal_axis), 1.108, 1e-3);
-  EXPECT_NEAR(b(30, DriftRule::principal_axis), 1.159, 1e-3);
-  EXPECT_NEAR(b(20, DriftRule::stress_squared), 1.053, 1e-3);
-  EXPECT_NEAR(b(30, DriftRule::stress_squared), 1.118, 1e-3);
-  EXPECT_NEAR(b(20, DriftRule::cross_paired), 1.31, 1e-2);
-  EXPECT_NEAR(b(30, DriftRule::cross_paired), 1.35, 1e-2);
+  EXPECT_DIGITS(b(20, DriftRule::slip_projection), "1.019");
+  EXPECT_DIGITS(b(30, DriftRule::slip_projection), "1.059");
+  EXPECT_DIGITS(b(20, DriftRule::principal_axis), "1.108");
+  EXPECT_DIGITS(b(30, DriftRule::principal_axis), "1.159");
+  EXPECT_DIGITS(b(20, DriftRule::stress_squared), "1.053");
+  EXPECT_DIGITS(b(30, DriftRule::stress_squared), "1.118");
+  EXPECT_DIGITS(b(20, DriftRule::cross_paired), "1.31");
+  EXPECT_DIGITS(b(30, DriftRule::cross_paired), "1.35");
 }
 
 sfr::CouettePrediction illustration() {
