@@ -31,7 +31,7 @@ struct CouetteParams {
 // The thesis windows are 45..58 d for (40, 60) and 35..48 d for (30, 50): they start 5 d beyond the inner
 // wall (past the flattened near-wall region) and end 2 d inside the outer wall. The end is also kept
 // within 18 d of the inner wall, where the measured velocity is still above the DEM noise floor, so that
-// wider cells get a window of the same length: [r_in + 5, min(r_in + 18, r_out - 2)].
+// wider cells get a window of the same length: r_in + 5 < r < min(r_in + 18, r_out - 2) (an open window).
 FitWindow default_couette_fit_window(double r_in, double r_out);
 
 // Checks every parameter; throws ParameterError naming it (phi_deg, Ls, dt, r_in, r_out, sw, cutoff,
