@@ -1,0 +1,50 @@
+#pragma once
+// Snapshot files: one frame of the particles in a compact, versioned, little-endian binary format,
+// for the displacement measurement of the velocity profiles (physics/dem.md §4.4, §5.4) and for
+// post-processing. Checkpoints (Simulation::save_state) hold far more; a snapshot holds what
+// the measurement needs, and optionally velocities.
+//
+// Format version 1 (all integers unsigned, little-endian; doubles as IEEE-754 binary64):
+//   char[8]  "SFRDEMSN"
+//   u32      format version (1)
+//   u32      flags: bit 0 set when velocities are stored
+//   u64      step
+//   f64      time (tau)
+//   u32      periodic axes: bit a set when axis a (x, y, z) is periodic
+//   f64[3]   box lo, f64[3] box hi (the periodic lengths are hi - lo)
+//   f64      wedge angle (radians, 0 when there is no wedge); f64[3] wedge centre (x, y used)
+//   u64      particle count n
+//   n times  u64 id, f64[3] position, [f64[3] velocity if flagged], u8 group (0 mobile, 1 frozen, 2 driven)
+//   u32      CRC-32 (zlib) of every byte before it
+#include "engine/particle_store.hpp"
+#include "engine/profile_frame.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sfrdem {
+class Simulation;
+}
+
+namespace sfrdem::io {
+
+inline constexpr std::uint32_t kSnapshotFormatVersion = 1;
+
+struct SnapshotFrame {
+  PositionFrame positions;  // step, time, periodic images, ids and positions
+  bool with_velocities = false;
+  std::vector<Vec3> velocities;  // one per particle when with_velocities, else empty
+  std::vector<Group> group;      // one per particle
+};
+
+// The particles of a live simulation, in slot order.
+SnapshotFrame snapshot_of(const Simulation& simulation, bool with_velocities);
+
+// Written atomically (io::write_atomically): a reader never sees half a file.
+void write_snapshot(const std::string& path, const SnapshotFrame& frame);
+// Throws std::runtime_error naming the file when it cannot be read, is not a snapshot (wrong
+// magic), has another format version, is truncated or too long, or fails its checksum.
+SnapshotFrame read_snapshot(const std::string& path);
+
+}  // namespace sfrdem::io
