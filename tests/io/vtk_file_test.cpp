@@ -1,0 +1,177 @@
+// VTK output for ParaView: the .vtp structure read back by a minimal XML scan, and the .pvd
+// collection kept in step with the frames, across a resumed run.
+#include "io/vtk_file.hpp"
+
+#include "../engine/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unistd.h>
+
+namespace sfrdem::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempFolder {
+  fs::path path;
+  TempFolder() {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    path = fs::temp_directory_path() / (std::string("sfrdem-") + test->name() + "-" + std::to_string(::getpid()));
+    fs::remove_all(path);
+  }
+  ~TempFolder() { fs::remove_all(path); }
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string attribute(const std::string& tag, const std::string& name) {
+  const auto a = tag.find(" " + name + "=\"");
+  if (a == std::string::npos) return "";
+  const auto begin = a + name.size() + 3;
+  return tag.substr(begin, tag.find('"', begin) - begin);
+}
+
+struct Array {
+  std::string type;
+  int components = 1;
+  std::vector<double> values;
+};
+
+// Every DataArray by name: its type, components and numbers (parsed back with from_chars, exact).
+std::map<std::string, Array> data_arrays(const std::string& xml) {
+  std::map<std::string, Array> arrays;
+  for (auto at = xml.find("<DataArray"); at != std::string::npos; at = xml.find("<DataArray", at + 1)) {
+    const auto tag_end = xml.find('>', at);
+    const auto close = xml.find("</DataArray>", tag_end);
+    const std::string tag = xml.substr(at, tag_end - at);
+    Array a;
+    a.type = attribute(tag, "type");
+    const std::string components = attribute(tag, "NumberOfComponents");
+    if (!components.empty()) a.components = std::stoi(components);
+    std::istringstream body(xml.substr(tag_end + 1, close - tag_end - 1));
+    for (std::string word; body >> word;) {
+      double v;
+      const auto r = std::from_chars(word.data(), word.data() + word.size(), v);
+      EXPECT_EQ(r.ptr, word.data() + word.size()) << word;
+      a.values.push_back(v);
+    }
+    arrays[attribute(tag, "Name")] = a;
+  }
+  return arrays;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+ParticleStore three_particles() {
+  ParticleStore p;
+  p.add(testing::sphere(11, Vec3(0.1, -0.2, 1.0 / 3.0), Vec3(1.0, 2.0, 3.0)));
+  p.add(testing::sphere(12, Vec3(1e-17, 5.0, 7.25), Vec3(-1.0, 0.0, 1e-300), 1.2));
+  p.add(testing::sphere(13, Vec3(-3.0, 2.0, 1.0)));
+  p.group[1] = Group::frozen;
+  p.group[2] = Group::driven;
+  p.omega[0] = Vec3(0.0, 0.0, 0.01);
+  p.f[2] = Vec3(4.0, -5.0, 6.5);
+  return p;
+}
+
+TEST(VtkFile, PolyDataHoldsPointsVertsAndEveryPointArray) {
+  TempFolder folder;
+  fs::create_directories(folder.path);
+  const std::string path = (folder.path / "frame.vtp").string();
+  const ParticleStore p = three_particles();
+  write_vtk_particles(path, p, 12.5, 125000);
+  const std::string xml = read_text(path);
+  EXPECT_EQ(xml.rfind("<?xml", 0), 0u);
+  EXPECT_NE(xml.find("<VTKFile type=\"PolyData\""), std::string::npos);
+  EXPECT_NE(xml.find("NumberOfPoints=\"3\""), std::string::npos);
+  EXPECT_NE(xml.find("NumberOfVerts=\"3\""), std::string::npos);
+  // Balanced elements: each opened once and closed once.
+  for (const char* element : {"VTKFile", "PolyData", "Piece", "PointData", "Points", "Verts", "FieldData"}) {
+    EXPECT_EQ(count(xml, std::string("<") + element + ">") + count(xml, std::string("<") + element + " "), 1u) << element;
+    EXPECT_EQ(count(xml, std::string("</") + element + ">"), 1u) << element;
+  }
+  EXPECT_EQ(count(xml, "<DataArray"), count(xml, "</DataArray>"));
+
+  const auto arrays = data_arrays(xml);
+  const auto expect_vectors = [&](const std::string& name, const std::vector<Vec3>& truth) {
+    ASSERT_TRUE(arrays.count(name)) << name;
+    const Array& a = arrays.at(name);
+    EXPECT_EQ(a.type, "Float64");
+    EXPECT_EQ(a.components, 3);
+    ASSERT_EQ(a.values.size(), 9u) << name;
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(a.values[3 * k + c], truth[k][c]) << name << " " << k;
+  };
+  expect_vectors("position", p.x);
+  expect_vectors("velocity", p.v);
+  expect_vectors("angular_velocity", p.omega);
+  expect_vectors("force", p.f);
+  EXPECT_EQ(arrays.at("id").type, "UInt64");
+  EXPECT_EQ(arrays.at("id").values, (std::vector<double>{11, 12, 13}));
+  EXPECT_EQ(arrays.at("radius").values, (std::vector<double>{0.5, 0.6, 0.5}));
+  EXPECT_EQ(arrays.at("group").type, "UInt8");
+  EXPECT_EQ(arrays.at("group").values, (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(arrays.at("connectivity").values, (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(arrays.at("offsets").values, (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(arrays.at("TimeValue").values, (std::vector<double>{12.5}));
+  EXPECT_EQ(arrays.at("step").values, (std::vector<double>{125000}));
+}
+
+std::vector<std::pair<double, std::string>> collection(const std::string& path) {
+  const std::string xml = read_text(path);
+  EXPECT_NE(xml.find("<VTKFile type=\"Collection\""), std::string::npos);
+  std::vector<std::pair<double, std::string>> out;
+  for (auto at = xml.find("<DataSet"); at != std::string::npos; at = xml.find("<DataSet", at + 1)) {
+    const std::string tag = xml.substr(at, xml.find("/>", at) - at);
+    out.emplace_back(std::stod(attribute(tag, "timestep")), attribute(tag, "file"));
+  }
+  return out;
+}
+
+TEST(VtkFile, SeriesListsItsFramesAndAResumedRunReplacesTheRedoneOnes) {
+  TempFolder folder;
+  const ParticleStore p = three_particles();
+  {
+    VtkSeries series(folder.path.string());
+    for (int k = 0; k < 3; ++k) series.add(p, 0.5 * k, 5000u * k);
+    const auto listed = collection(series.collection_path());
+    ASSERT_EQ(listed.size(), 3u);
+    EXPECT_EQ(listed[2].first, 1.0);
+    EXPECT_EQ(listed[2].second, "particles_000010000.vtp");
+    for (const auto& [time, file] : listed) EXPECT_TRUE(fs::exists(folder.path / file)) << file;
+  }
+  // A run resumed from a checkpoint at t = 0.5 redoes that frame: the list continues from there.
+  VtkSeries resumed(folder.path.string());
+  ASSERT_EQ(resumed.entries().size(), 3u);
+  resumed.add(p, 0.5, 5000);
+  const auto listed = collection(resumed.collection_path());
+  ASSERT_EQ(listed.size(), 2u);
+  EXPECT_EQ(listed[0].second, "particles_000000000.vtp");
+  EXPECT_EQ(listed[1].first, 0.5);
+  EXPECT_EQ(listed[1].second, "particles_000005000.vtp");
+}
+
+TEST(VtkFile, ForeignCollectionIsRejected) {
+  TempFolder folder;
+  fs::create_directories(folder.path);
+  std::ofstream((folder.path / "particles.pvd").string()) << "not xml";
+  EXPECT_THROW(VtkSeries(folder.path.string()), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace sfrdem::io
