@@ -4,6 +4,7 @@ add_library(sfrdem_engine ${ENGINE_SOURCES})
 target_include_directories(sfrdem_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sfrdem_engine PUBLIC Eigen3::Eigen TBB::tbb OpenMP::OpenMP_CXX spdlog::spdlog
                                     PRIVATE sfrdem_options)
-# The hot loops are written for the compiler to keep in registers; keep floating point strict (no
-# -ffast-math) so results match LAMMPS and stay reproducible.
-target_compile_options(sfrdem_engine PRIVATE -O3)
+# -fno-math-errno and -fno-trapping-math let the branch-free contact loop vectorise (nothing reads errno
+# or floating-point exception flags); neither changes a result. No -ffast-math: results must match
+# LAMMPS and stay reproducible.
+target_compile_options(sfrdem_engine PRIVATE -O3 -fno-math-errno -fno-trapping-math)

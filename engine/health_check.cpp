@@ -18,8 +18,9 @@ std::string describe_time_step(const TimeStepContext& c) {
 }
 
 void HealthMonitor::check(const StepHealth& h, std::uint64_t step, double time, std::size_t particles,
-                          const TimeStepContext& context) {
+                          const std::function<TimeStepContext()>& context_of) {
   auto fail = [&](const std::string& what) {
+    const TimeStepContext context = context_of();
     std::ostringstream s;
     s.precision(6);
     s << "physics failure at step " << step << " (t = " << time << " tau): " << what

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -55,9 +56,9 @@ class HealthMonitor {
  public:
   explicit HealthMonitor(HealthLimits limits = {}) : limits_(limits) {}
   const HealthLimits& limits() const { return limits_; }
-  // Throws PhysicsFailure on the first violated limit.
+  // Throws PhysicsFailure on the first violated limit. The time-step context is asked for only then.
   void check(const StepHealth& h, std::uint64_t step, double time, std::size_t particles,
-             const TimeStepContext& context);
+             const std::function<TimeStepContext()>& context);
   void reset() {
     window_.clear();
     steps_seen_ = 0;

@@ -9,7 +9,7 @@ std::size_t NeighborList::touching_count() const {
 }
 
 std::size_t NeighborList::bytes() const {
-  return offset.capacity() * sizeof(std::uint32_t) + partner.capacity() * sizeof(std::uint32_t) +
+  return (offset.capacity() + image_begin.capacity()) * sizeof(std::uint32_t) + partner.capacity() * sizeof(std::uint32_t) +
          shear.capacity() * sizeof(Vec3) + touching.capacity();
 }
 

@@ -24,6 +24,9 @@ class NeighborList {
   static int image_of(std::uint32_t packed) { return static_cast<int>(packed >> kIndexBits); }
 
   std::vector<std::uint32_t> offset{0};  // size particles + 1
+  // Within row i, entries [offset[i], image_begin[i]) see their partner directly and the rest through
+  // an image transform; the direct ones are the common case and take the fast (vectorised) path.
+  std::vector<std::uint32_t> image_begin;
   std::vector<std::uint32_t> partner;
   std::vector<Vec3> shear;               // tangential history per entry
   std::vector<std::uint8_t> touching;    // 1 while the pair overlaps

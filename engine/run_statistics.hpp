@@ -10,6 +10,8 @@ struct RunStatistics {
   std::uint64_t rebuilds = 0;
   double wall_seconds = 0.0;          // inside step(), including rebuilds
   double rebuild_seconds = 0.0;
+  double integrate_seconds = 0.0;     // the first half of the step (kick, drift, clearing forces)
+  double force_seconds = 0.0;         // pairs, walls, gravity and the second half kick
   std::uint64_t touching_pairs = 0;   // at the last step
   std::uint64_t listed_pairs = 0;     // at the last rebuild
   std::uint64_t wall_contacts = 0;    // at the last step

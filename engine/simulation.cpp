@@ -1,5 +1,7 @@
 #include "engine/simulation.hpp"
 
+#include "engine/pair_batch.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -134,11 +136,15 @@ void Simulation::step() {
   if (!initialised_) initialise();
   const auto t0 = std::chrono::steady_clock::now();
   initial_integrate();
+  const auto t_integrated = std::chrono::steady_clock::now();
+  stats_.integrate_seconds += std::chrono::duration<double>(t_integrated - t0).count();
   double max_disp = 0.0;
   for (const auto& t : tallies_) max_disp = std::max(max_disp, t.max_displacement_squared);
   const double half_skin = 0.5 * settings_.neighbor.skin;
   if (rebuild_needed_ || max_disp > half_skin * half_skin) rebuild();
+  const auto t_forces = std::chrono::steady_clock::now();
   dispatch_forces(/*update_history=*/true, /*integrate=*/true);
+  stats_.force_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_forces).count();
   time_ += settings_.dt;
   ++step_;
   reduce_health();
@@ -146,7 +152,7 @@ void Simulation::step() {
   ++stats_.steps;
   stats_.particle_steps += particles_.size();
   stats_.wall_seconds += std::chrono::duration<double>(t1 - t0).count();
-  monitor_.check(health_, step_, time_, particles_.size(), time_step_context());
+  monitor_.check(health_, step_, time_, particles_.size(), [this] { return time_step_context(); });
 }
 
 void Simulation::initial_integrate() {
@@ -158,32 +164,51 @@ void Simulation::initial_integrate() {
   const Vec3 axis = driven_.axis.normalized();
   const Mat3 turn = Eigen::AngleAxisd(driven_.angular_velocity * dt, axis).toRotationMatrix();
   const Vec3 spin = driven_.angular_velocity * axis;
-  auto& p = particles_;
+  double* __restrict x = reinterpret_cast<double*>(particles_.x.data());
+  double* __restrict v = reinterpret_cast<double*>(particles_.v.data());
+  double* __restrict omega = reinterpret_cast<double*>(particles_.omega.data());
+  double* __restrict f = reinterpret_cast<double*>(particles_.f.data());
+  double* __restrict torque = reinterpret_cast<double*>(particles_.torque.data());
+  const double* __restrict inv_mass = particles_.inv_mass.data();
+  const double* __restrict mass = particles_.mass.data();
+  const double* __restrict radius = particles_.radius.data();
+  const Group* __restrict group = particles_.group.data();
+  const double* __restrict x_built = reinterpret_cast<const double*>(x_at_build_.data());
   tallies_.assign(layout_.count, BlockTally{});
   parallel_->for_each(layout_.count, [&](std::size_t b) {
+    const std::uint32_t begin = layout_.begin(static_cast<int>(b)), end = layout_.end(static_cast<int>(b));
     double max_disp = 0.0;
-    for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
-      switch (p.group[i]) {
-        case Group::mobile:
-          if (verlet) {
-            p.v[i] += (dtf * p.inv_mass[i]) * p.f[i];
-            p.omega[i] += (dtfrotate / (p.radius[i] * p.radius[i] * p.mass[i])) * p.torque[i];
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const std::size_t k = 3 * static_cast<std::size_t>(i);
+      if (group[i] == Group::mobile) {
+        if (verlet) {
+          const double dtfm = dtf * inv_mass[i];
+          const double dtirotate = dtfrotate / (radius[i] * radius[i] * mass[i]);
+          for (int a = 0; a < 3; ++a) {
+            v[k + a] += dtfm * f[k + a];
+            omega[k + a] += dtirotate * torque[k + a];
           }
-          p.x[i] += dt * p.v[i];
-          break;
-        case Group::driven: {
-          const Vec3 arm = turn * (p.x[i] - driven_.centre);
-          p.x[i] = driven_.centre + arm + dt * driven_.velocity;
-          p.v[i] = spin.cross(arm) + driven_.velocity;
-          p.omega[i] = spin;
-          break;
         }
-        case Group::frozen:
-          break;
+        for (int a = 0; a < 3; ++a) x[k + a] += dt * v[k + a];
+      } else if (group[i] == Group::driven) {
+        const Vec3 arm = turn * (Vec3(x[k], x[k + 1], x[k + 2]) - driven_.centre);
+        const Vec3 xn = driven_.centre + arm + dt * driven_.velocity;
+        const Vec3 vn = spin.cross(arm) + driven_.velocity;
+        for (int a = 0; a < 3; ++a) {
+          x[k + a] = xn[a];
+          v[k + a] = vn[a];
+          omega[k + a] = spin[a];
+        }
       }
-      p.f[i].setZero();
-      p.torque[i].setZero();
-      max_disp = std::max(max_disp, (p.x[i] - x_at_build_[i]).squaredNorm());
+      // Forces are summed afresh each step; the largest displacement since the last rebuild decides
+      // the next one.
+      double d2 = 0.0;
+      for (int a = 0; a < 3; ++a) {
+        f[k + a] = torque[k + a] = 0.0;
+        const double d = x[k + a] - x_built[k + a];
+        d2 += d * d;
+      }
+      max_disp = std::max(max_disp, d2);
     }
     tallies_[b].max_displacement_squared = max_disp;
   });
@@ -198,6 +223,7 @@ template <class Law>
 void Simulation::compute_forces(bool update_history, bool integrate) {
   const Law law{settings_.pair};
   tallies_.assign(layout_.count, BlockTally{});
+  while (batches_.size() < static_cast<std::size_t>(layout_.count)) batches_.push_back(std::make_unique<PairBatch>());
   const std::function<void(int)> pairs = [&](int b) {
     if (update_history) compute_block_pairs<Law, true>(law, b);
     else compute_block_pairs<Law, false>(law, b);
@@ -208,73 +234,148 @@ void Simulation::compute_forces(bool update_history, bool integrate) {
 
 template <class Law, bool kUpdateHistory>
 void Simulation::compute_block_pairs(const Law& law, int b) {
-  auto& p = particles_;
-  auto& list = list_;
-  const auto& transforms = boundaries_.transforms();
+  // Raw pointers: the loop writes forces through them, and the compiler must not fear that those
+  // stores change the arrays' addresses.
+  const Vec3* __restrict x = particles_.x.data();
+  const Vec3* __restrict v = particles_.v.data();
+  const Vec3* __restrict omega = particles_.omega.data();
+  const double* __restrict radius = particles_.radius.data();
+  const double* __restrict mass = particles_.mass.data();
+  const Group* __restrict group = particles_.group.data();
+  Vec3* __restrict f = particles_.f.data();
+  Vec3* __restrict torque = particles_.torque.data();
+  const std::uint32_t* __restrict offset = list_.offset.data();
+  const std::uint32_t* __restrict partner = list_.partner.data();
+  Vec3* __restrict shear = list_.shear.data();
+  std::uint8_t* __restrict touching = list_.touching.data();
+  const ImageTransform* transforms = boundaries_.transforms().data();
   const double dt = settings_.dt;
   BlockTally& tally = tallies_[b];
-  std::uint64_t touching = 0;
+  std::uint64_t touching_count = 0;
   double max_fraction = tally.max_overlap_fraction;
-  for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
-    const Vec3 xi = p.x[i];
-    const Vec3 vi = p.v[i];
-    const double ri = p.radius[i];
-    const Vec3 spin_i = ri * p.omega[i];
-    const double mi = p.mass[i];
-    const bool frozen_i = p.group[i] == Group::frozen;
-    Vec3 fi = Vec3::Zero();
-    Vec3 ti = Vec3::Zero();
-    for (std::uint32_t e = list.offset[i]; e < list.offset[i + 1]; ++e) {
-      const std::uint32_t packed = list.partner[e];
-      const std::uint32_t j = NeighborList::slot_of(packed);
-      const int image = NeighborList::image_of(packed);
-      const ImageTransform* t = image ? &transforms[image] : nullptr;
-      const Vec3 xj = t ? t->apply(p.x[j]) : p.x[j];
-      const Vec3 del = xi - xj;
-      const double rsq = del.squaredNorm();
-      const double rj = p.radius[j];
-      const double radsum = ri + rj;
-      if (rsq >= radsum * radsum) {
-        if (list.touching[e]) {
-          list.touching[e] = 0;
-          list.shear[e].setZero();
-        }
-        continue;
-      }
-      list.touching[e] = 1;
-      ++touching;
-      const double mj = p.mass[j];
-      double meff = mi * mj / (mi + mj);
-      if (frozen_i) meff = mj;
-      if (p.group[j] == Group::frozen) meff = mi;
-      const Vec3 vj = t ? t->rotate(p.v[j]) : p.v[j];
-      const Vec3 spin_j = rj * (t ? t->rotate(p.omega[j]) : p.omega[j]);
-      const double r = std::sqrt(rsq);
-      const ContactGeometry g{del, rsq, r, radsum - r, ri * rj / radsum};
-      const ContactKinematics k{vi - vj, spin_i + spin_j, meff};
-      const ContactForce c = evaluate_contact(law, g, k, list.shear[e], kUpdateHistory, dt);
-      fi += c.force;
-      ti -= ri * c.torque_arm;
-      if (t) {
-        p.f[j] -= t->unrotate(c.force);
-        p.torque[j] -= rj * t->unrotate(c.torque_arm);
+  const double* __restrict xd = reinterpret_cast<const double*>(x);  // x, y, z of slot j at 3j
+  const std::uint32_t* __restrict image_begin = list_.image_begin.data();
+  PairBatch& batch = *batches_[b];
+  batch.size = 0;
+
+  // Runs the contact law over the batch and scatters forces, torques and histories back.
+  auto flush = [&] {
+    batch.compute<Law, kUpdateHistory>(law.c, dt);
+    for (int k = 0; k < batch.size; ++k) {
+      const std::uint32_t i = batch.owner[k], j = batch.partner[k], e = batch.entry[k];
+      const Vec3 force(batch.f1[k], batch.f2[k], batch.f3[k]);
+      const Vec3 arm(batch.a1[k], batch.a2[k], batch.a3[k]);
+      f[i] += force;
+      torque[i] -= radius[i] * arm;
+      if (batch.image[k]) {
+        const ImageTransform& t = transforms[batch.image[k]];
+        f[j] -= t.unrotate(force);
+        torque[j] -= radius[j] * t.unrotate(arm);
       } else {
-        p.f[j] -= c.force;
-        p.torque[j] -= rj * c.torque_arm;
+        f[j] -= force;
+        torque[j] -= radius[j] * arm;
       }
-      const double fraction = (radsum - r) / (2.0 * std::min(ri, rj));
-      if (fraction > max_fraction) {
-        max_fraction = fraction;
+      shear[e] = Vec3(batch.s1[k], batch.s2[k], batch.s3[k]);
+      // Overlap as a fraction of the smaller diameter, divided out only when a new largest is found.
+      const double smaller_diameter = 2.0 * std::min(radius[i], radius[j]);
+      if (batch.overlap[k] > max_fraction * smaller_diameter) {
+        max_fraction = batch.overlap[k] / smaller_diameter;
         tally.overlap_i = i;
         tally.overlap_j = j;
         tally.overlap_wall = -1;
       }
     }
-    p.f[i] += fi;
-    p.torque[i] += ti;
+    touching_count += static_cast<std::uint64_t>(batch.size);
+    batch.size = 0;
+  };
+
+  // Squared gap to contact of a chunk of listed pairs; negative means touching.
+  constexpr std::uint32_t kChunk = 64;
+  alignas(64) double gap[kChunk];
+  for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
+    const double xi = x[i].x(), yi = x[i].y(), zi = x[i].z();
+    const double ri = radius[i];
+    const double mi = mass[i];
+    const bool frozen_i = group[i] == Group::frozen;
+    const Vec3 vi = v[i];
+    const Vec3 spin_i = ri * omega[i];
+
+    // Queues a touching pair for the batched contact law.
+    auto touch = [&](std::uint32_t e, std::uint32_t j, int image, double dx, double dy, double dz) {
+      touching[e] = 1;
+      const double rj = radius[j];
+      const ImageTransform* t = image ? &transforms[image] : nullptr;
+      const Vec3 vr = vi - (t ? t->rotate(v[j]) : v[j]);
+      const Vec3 w = spin_i + rj * (t ? t->rotate(omega[j]) : omega[j]);
+      const int k = batch.size++;
+      batch.entry[k] = e;
+      batch.owner[k] = i;
+      batch.partner[k] = j;
+      batch.image[k] = static_cast<std::uint8_t>(image);
+      batch.dx[k] = dx;
+      batch.dy[k] = dy;
+      batch.dz[k] = dz;
+      batch.rsq[k] = dx * dx + dy * dy + dz * dz;
+      batch.ri[k] = ri;
+      batch.rj[k] = rj;
+      batch.mi[k] = mi;
+      batch.mj[k] = mass[j];
+      batch.frozen_i[k] = frozen_i ? 1.0 : 0.0;
+      batch.frozen_j[k] = group[j] == Group::frozen ? 1.0 : 0.0;
+      batch.vr1[k] = vr.x();
+      batch.vr2[k] = vr.y();
+      batch.vr3[k] = vr.z();
+      batch.w1[k] = w.x();
+      batch.w2[k] = w.y();
+      batch.w3[k] = w.z();
+      batch.s1[k] = shear[e].x();
+      batch.s2[k] = shear[e].y();
+      batch.s3[k] = shear[e].z();
+      if (batch.full()) flush();
+    };
+    auto separated = [&](std::uint32_t e) {
+      if (touching[e]) {
+        touching[e] = 0;
+        shear[e].setZero();
+      }
+    };
+
+    // Direct partners: a vectorised pass computes every gap, then the few touching pairs are queued.
+    // Most listed pairs do not touch, so the first pass is most of their cost.
+    const std::uint32_t direct_end = image_begin[i];
+    for (std::uint32_t start = offset[i]; start < direct_end; start += kChunk) {
+      const std::uint32_t n = std::min(kChunk, direct_end - start);
+#pragma omp simd
+      for (std::uint32_t k = 0; k < n; ++k) {
+        const std::uint32_t j = partner[start + k] & NeighborList::kIndexMask;
+        const double dx = xi - xd[3 * j], dy = yi - xd[3 * j + 1], dz = zi - xd[3 * j + 2];
+        const double radsum = ri + radius[j];
+        gap[k] = dx * dx + dy * dy + dz * dz - radsum * radsum;
+      }
+      for (std::uint32_t k = 0; k < n; ++k) {
+        const std::uint32_t e = start + k;
+        if (gap[k] < 0.0) {
+          const std::uint32_t j = partner[e];  // direct: no image bits
+          touch(e, j, 0, xi - xd[3 * j], yi - xd[3 * j + 1], zi - xd[3 * j + 2]);
+        } else {
+          separated(e);
+        }
+      }
+    }
+    // Partners seen through a periodic image.
+    for (std::uint32_t e = direct_end; e < offset[i + 1]; ++e) {
+      const std::uint32_t j = NeighborList::slot_of(partner[e]);
+      const int image = NeighborList::image_of(partner[e]);
+      const Vec3 xj = transforms[image].apply(x[j]);
+      const double dx = xi - xj.x(), dy = yi - xj.y(), dz = zi - xj.z();
+      const double radsum = ri + radius[j];
+      if (dx * dx + dy * dy + dz * dz < radsum * radsum) touch(e, j, image, dx, dy, dz);
+      else separated(e);
+    }
   }
+  flush();
   tally.max_overlap_fraction = max_fraction;
-  tally.touching += touching;
+  tally.touching += touching_count;
 }
 
 template <class Law>
@@ -319,30 +420,46 @@ void Simulation::finish_block(const Law& /*pair_law*/, int b, bool update_histor
         wall.shape);
   }
 
-  const Vec3 g = settings_.gravity;
+  const double g[3] = {settings_.gravity.x(), settings_.gravity.y(), settings_.gravity.z()};
   const double dtf = settings_.integrator == Integrator::velocity_verlet ? 0.5 * dt : dt;
   const double dtfrotate = dtf / kSphereInertiaFactor;
+  const double* __restrict x = reinterpret_cast<const double*>(p.x.data());
+  double* __restrict v = reinterpret_cast<double*>(p.v.data());
+  double* __restrict omega = reinterpret_cast<double*>(p.omega.data());
+  double* __restrict f = reinterpret_cast<double*>(p.f.data());
+  double* __restrict torque = reinterpret_cast<double*>(p.torque.data());
+  const double* __restrict inv_mass = p.inv_mass.data();
+  const double* __restrict mass = p.mass.data();
+  const double* __restrict radius = p.radius.data();
+  const Group* __restrict group = p.group.data();
   double ke = 0.0, max_speed = 0.0;
+  bool finite = true;
   for (std::uint32_t i = begin; i < end; ++i) {
-    if (p.group[i] == Group::frozen) {
-      p.f[i].setZero();
-      p.torque[i].setZero();
+    const std::size_t k = 3 * static_cast<std::size_t>(i);
+    if (group[i] == Group::frozen) {
+      for (int a = 0; a < 3; ++a) f[k + a] = torque[k + a] = 0.0;
       continue;
     }
-    p.f[i] += p.mass[i] * g;
-    if (p.group[i] != Group::mobile) continue;
+    for (int a = 0; a < 3; ++a) f[k + a] += mass[i] * g[a];
+    if (group[i] != Group::mobile) continue;
     if (integrate) {
-      p.v[i] += (dtf * p.inv_mass[i]) * p.f[i];
-      p.omega[i] += (dtfrotate / (p.radius[i] * p.radius[i] * p.mass[i])) * p.torque[i];
+      const double dtfm = dtf * inv_mass[i];
+      const double dtirotate = dtfrotate / (radius[i] * radius[i] * mass[i]);
+      for (int a = 0; a < 3; ++a) {
+        v[k + a] += dtfm * f[k + a];
+        omega[k + a] += dtirotate * torque[k + a];
+      }
     }
-    const double v2 = p.v[i].squaredNorm();
-    const double r = p.radius[i];
-    ke += 0.5 * p.mass[i] * v2 + 0.5 * kSphereInertiaFactor * p.mass[i] * r * r * p.omega[i].squaredNorm();
+    const double v2 = v[k] * v[k] + v[k + 1] * v[k + 1] + v[k + 2] * v[k + 2];
+    const double w2 = omega[k] * omega[k] + omega[k + 1] * omega[k + 1] + omega[k + 2] * omega[k + 2];
+    ke += 0.5 * mass[i] * (v2 + kSphereInertiaFactor * radius[i] * radius[i] * w2);
     if (v2 > max_speed) {
       max_speed = v2;
       tally.fastest = i;
     }
-    if (!std::isfinite(p.x[i].sum() + v2) && !tally.non_finite) {
+    // One test per particle catches a NaN or infinity in position or velocity (it spreads into v2).
+    finite = finite && std::isfinite(x[k] + x[k + 1] + x[k + 2] + v2);
+    if (!finite && !tally.non_finite) {
       tally.non_finite = true;
       tally.non_finite_slot = i;
     }

@@ -57,6 +57,8 @@ struct SimulationSettings {
   ThreadRuntime runtime = ThreadRuntime::tbb;
 };
 
+struct PairBatch;
+
 class Simulation {
  public:
   explicit Simulation(SimulationSettings settings);
@@ -157,6 +159,7 @@ class Simulation {
     double max_displacement_squared = 0.0;
   };
   std::vector<BlockTally> tallies_;
+  std::vector<std::unique_ptr<PairBatch>> batches_;  // one per block: blocks run concurrently
 
   std::vector<ParticleState> pending_insertions_;
   std::vector<std::uint8_t> pending_removal_;  // per slot

@@ -164,49 +164,73 @@ void Simulation::build_lists() {
   }
   grid_.fill(entry_x, entry_packed);
 
-  std::vector<int> block_of(n);
-  for (int b = 0; b < layout_.count; ++b)
-    for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) block_of[i] = b;
-
   const bool exclude = settings_.neighbor.exclude_rigid_pairs;
   std::vector<std::vector<std::uint32_t>> partners(layout_.count);
-  std::vector<std::uint32_t> count(n, 0);
+  std::vector<std::uint32_t> count(n, 0), direct(n, 0);
   const auto dims = grid_.dims();
   parallel_->for_each(layout_.count, [&](std::size_t bk) {
     const int b = static_cast<int>(bk);
+    // Pairs owned by block b: a later slot of b itself, or any slot of the next block. Blocks are
+    // contiguous slot ranges, so ownership is two comparisons, with a second range when the next block
+    // wraps around a periodic axis.
     const int next = layout_.next(b);
+    const std::uint32_t block_end = layout_.end(b);
+    const std::uint32_t upper = next == b + 1 ? layout_.end(next) : block_end;
+    const std::uint32_t wrap_begin = next == 0 ? layout_.begin(0) : 0, wrap_end = next == 0 ? layout_.end(0) : 0;
     auto& out = partners[b];
     out.clear();
-    for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
+    std::vector<std::uint32_t> kept;
+    for (std::uint32_t i = layout_.begin(b); i < block_end; ++i) {
       const Vec3 xi = p.x[i];
       const double ri = p.radius[i];
       const bool rigid_i = p.group[i] != Group::mobile;
       int cx, cy, cz;
       grid_.coordinates(grid_.cell_of(xi), cx, cy, cz);
-      const std::size_t before = out.size();
-      for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, dims[2] - 1); ++z)
-        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, dims[1] - 1); ++y)
-          for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, dims[0] - 1); ++x) {
-            const int c = grid_.index(x, y, z);
-            for (std::uint32_t e = grid_.cell_begin(c); e < grid_.cell_end(c); ++e) {
-              const std::uint32_t packed = grid_.packed(e);
-              const std::uint32_t j = NeighborList::slot_of(packed);
-              if (j == i) continue;
-              const int bj = block_of[j];
-              // Each pair once: within a block by slot, across blocks by the lower (owning) block.
-              if (!((bj == b && j > i) || bj == next)) continue;
-              if (exclude && rigid_i && p.group[j] != Group::mobile) continue;
-              const double cut = ri + p.radius[j] + skin;
-              if ((xi - grid_.position(e)).squaredNorm() < cut * cut) out.push_back(packed);
-            }
+      const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, dims[0] - 1);
+      const int y0 = std::max(cy - 1, 0), y1 = std::min(cy + 1, dims[1] - 1);
+      const int z0 = std::max(cz - 1, 0), z1 = std::min(cz + 1, dims[2] - 1);
+      std::size_t candidates = 0;
+      for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y)
+          candidates += grid_.cell_end(grid_.index(x1, y, z)) - grid_.cell_begin(grid_.index(x0, y, z));
+      kept.resize(candidates);
+      std::size_t n = 0;
+      for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y) {
+          // The three cells along x are consecutive: one contiguous run of entries. The tests are
+          // combined without branches, since which candidates pass is unpredictable.
+          const std::uint32_t run_end = grid_.cell_end(grid_.index(x1, y, z));
+          for (std::uint32_t e = grid_.cell_begin(grid_.index(x0, y, z)); e < run_end; ++e) {
+            const std::uint32_t packed = grid_.packed(e);
+            const std::uint32_t j = NeighborList::slot_of(packed);
+            // Each pair once: a later slot of block b, or any slot of the next block (blocks are
+            // contiguous slot ranges; unsigned wrap-around makes each range test one comparison).
+            const bool owned = (j - i - 1u < upper - i - 1u) | (j - wrap_begin < wrap_end - wrap_begin);
+            const bool excluded = exclude & rigid_i & (p.group[j] != Group::mobile);
+            const double cut = ri + p.radius[j] + skin;
+            const bool close = (xi - grid_.position(e)).squaredNorm() < cut * cut;
+            kept[n] = packed;
+            n += owned & !excluded & close;
           }
+        }
+      // Direct partners first, then those seen through images.
+      const std::size_t before = out.size();
+      for (std::size_t k = 0; k < n; ++k)
+        if (!NeighborList::image_of(kept[k])) out.push_back(kept[k]);
+      direct[i] = static_cast<std::uint32_t>(out.size() - before);
+      for (std::size_t k = 0; k < n; ++k)
+        if (NeighborList::image_of(kept[k])) out.push_back(kept[k]);
       count[i] = static_cast<std::uint32_t>(out.size() - before);
     }
   });
 
   NeighborList fresh;
   fresh.offset.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) fresh.offset[i + 1] = fresh.offset[i] + count[i];
+  fresh.image_begin.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    fresh.offset[i + 1] = fresh.offset[i] + count[i];
+    fresh.image_begin[i] = fresh.offset[i] + direct[i];
+  }
   fresh.partner.reserve(fresh.offset[n]);
   for (const auto& part : partners) fresh.partner.insert(fresh.partner.end(), part.begin(), part.end());
   fresh.shear.assign(fresh.partner.size(), Vec3::Zero());

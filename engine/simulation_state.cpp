@@ -86,6 +86,7 @@ void Simulation::save_state(std::ostream& out) const {
   put_vector(out, wall_shear_);
   put_vector(out, x_at_build_);
   put_vector(out, list_.offset);
+  put_vector(out, list_.image_begin);
   put_vector(out, list_.partner);
   put_vector(out, list_.shear);
   put_vector(out, list_.touching);
@@ -134,6 +135,7 @@ void Simulation::load_state(std::istream& in) {
   get_vector(in, wall_shear_);
   get_vector(in, x_at_build_);
   get_vector(in, list_.offset);
+  get_vector(in, list_.image_begin);
   get_vector(in, list_.partner);
   get_vector(in, list_.shear);
   get_vector(in, list_.touching);

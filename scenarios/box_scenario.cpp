@@ -95,6 +95,8 @@ class BoxScenario : public Scenario {
         {"simulated_tau", simulation->time()},
         {"wall_seconds", s.wall_seconds},
         {"rebuild_seconds", s.rebuild_seconds},
+        {"integrate_seconds", s.integrate_seconds},
+        {"force_seconds", s.force_seconds},
         {"neighbor_rebuilds", s.rebuilds},
         {"particle_steps", s.particle_steps},
         {"particle_steps_per_second", s.particle_steps_per_second()},

@@ -81,7 +81,9 @@ void compare(const Simulation& sim, const io::DumpTable& ref, const std::string&
     }
   ASSERT_GT(fmax, 100.0) << label << ": the reference should hold real contact forces";
   // At the set-up call (step 0) no history exists yet, so only tangential damping makes torques.
-  if (ref.timestep > 0) ASSERT_GT(tmax, 1.0) << label << ": and real torques";
+  if (ref.timestep > 0) {
+    ASSERT_GT(tmax, 1.0) << label << ": and real torques";
+  }
   double worst_f = 0.0, worst_t = 0.0;
   for (const auto& row : ref.rows) {
     const std::size_t i = slot.at(static_cast<std::uint64_t>(row[cid]));
