@@ -43,16 +43,22 @@ void gather_into(std::vector<T>& values, std::span<const std::uint32_t> new_to_o
 }  // namespace
 
 void ParticleStore::gather(std::span<const std::uint32_t> new_to_old) {
-  gather_into(id, new_to_old);
-  gather_into(radius, new_to_old);
-  gather_into(mass, new_to_old);
-  gather_into(inv_mass, new_to_old);
-  gather_into(group, new_to_old);
-  gather_into(x, new_to_old);
-  gather_into(v, new_to_old);
-  gather_into(omega, new_to_old);
-  gather_into(f, new_to_old);
-  gather_into(torque, new_to_old);
+  for (int k = 0; k < kArrays; ++k) gather_array(k, new_to_old);
+}
+
+void ParticleStore::gather_array(int k, std::span<const std::uint32_t> new_to_old) {
+  switch (k) {
+    case 0: return gather_into(id, new_to_old);
+    case 1: return gather_into(radius, new_to_old);
+    case 2: return gather_into(mass, new_to_old);
+    case 3: return gather_into(inv_mass, new_to_old);
+    case 4: return gather_into(group, new_to_old);
+    case 5: return gather_into(x, new_to_old);
+    case 6: return gather_into(v, new_to_old);
+    case 7: return gather_into(omega, new_to_old);
+    case 8: return gather_into(f, new_to_old);
+    case 9: return gather_into(torque, new_to_old);
+  }
 }
 
 void ParticleStore::reserve(std::size_t n) {

@@ -47,6 +47,9 @@ class ParticleStore {
 
   // Reorders (and drops) particles: slot k of the result holds old slot new_to_old[k].
   void gather(std::span<const std::uint32_t> new_to_old);
+  // The same, one array at a time (k < kArrays), so that the arrays can be gathered concurrently.
+  static constexpr int kArrays = 10;
+  void gather_array(int k, std::span<const std::uint32_t> new_to_old);
 
   void reserve(std::size_t n);
   std::uint64_t max_id() const;

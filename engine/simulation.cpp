@@ -128,6 +128,19 @@ void Simulation::initialise() {
   initialised_ = true;
 }
 
+void Simulation::rebuild_neighbours() {
+  if (!initialised_) initialise();
+  rebuild();
+}
+
+void Simulation::evaluate_forces() {
+  if (!initialised_) initialise();
+  for (auto& f : particles_.f) f.setZero();
+  for (auto& t : particles_.torque) t.setZero();
+  dispatch_forces(/*update_history=*/false, /*integrate=*/false);
+  reduce_health();
+}
+
 void Simulation::run(std::uint64_t steps) {
   for (std::uint64_t k = 0; k < steps; ++k) step();
 }

@@ -111,6 +111,10 @@ class Simulation {
   double elastic_energy() const;
   // Forces a neighbour rebuild (with re-sorting) at the next step.
   void request_rebuild() { rebuild_needed_ = true; }
+  // For benchmarks and diagnostics: rebuild the neighbour lists now, or recompute the forces of the
+  // current state without integrating or touching the histories (the set-up force call).
+  void rebuild_neighbours();
+  void evaluate_forces();
   std::size_t bytes_per_particle() const;
 
   // Exact binary state (particles, histories, lists, clocks): a restored simulation continues

@@ -113,14 +113,19 @@ void Simulation::rebuild() {
   for (std::uint32_t i : order) ++layout.start[block[i] + 1];
   for (int b = 0; b < layout.count; ++b) layout.start[b + 1] += layout.start[b];
 
-  p.gather(order);
   std::vector<Vec3> shear_sorted(order.size() * wall_slots_);
   std::vector<std::uint8_t> remap_sorted(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    std::copy_n(wall_shear_.begin() + static_cast<std::ptrdiff_t>(order[k] * wall_slots_), wall_slots_,
-                shear_sorted.begin() + static_cast<std::ptrdiff_t>(k * wall_slots_));
-    remap_sorted[k] = remap[order[k]];
-  }
+  parallel_->for_each(ParticleStore::kArrays + 1, [&](std::size_t k) {
+    if (k < ParticleStore::kArrays) {
+      p.gather_array(static_cast<int>(k), order);
+      return;
+    }
+    for (std::size_t n = 0; n < order.size(); ++n) {
+      std::copy_n(wall_shear_.begin() + static_cast<std::ptrdiff_t>(order[n] * wall_slots_), wall_slots_,
+                  shear_sorted.begin() + static_cast<std::ptrdiff_t>(n * wall_slots_));
+      remap_sorted[n] = remap[order[n]];
+    }
+  });
   wall_shear_.swap(shear_sorted);
   // Map new slots to the slots the old neighbour lists use.
   std::vector<std::uint32_t> new_to_old(order.size());
@@ -240,34 +245,38 @@ void Simulation::build_lists() {
 
 void Simulation::transfer_history(const NeighborList& old_list, const std::vector<std::uint32_t>& new_to_old,
                                   const std::vector<std::uint8_t>& remap_code) {
+  // Walk the old touching pairs (far fewer than the new list entries) and find each one's new entry,
+  // owned by either particle. A history is held by its pair's owner, in the owner's frame.
   const auto& transforms = boundaries_.transforms();
-  parallel_->for_each(layout_.count, [&](std::size_t b) {
-    for (std::uint32_t i = layout_.begin(static_cast<int>(b)); i < layout_.end(static_cast<int>(b)); ++i) {
-      const std::uint32_t oi = new_to_old[i];
-      if (oi == kNoOldSlot) continue;
-      const ImageTransform& turn = transforms[remap_code[i]];
-      for (std::uint32_t e = list_.offset[i]; e < list_.offset[i + 1]; ++e) {
-        const std::uint32_t oj = new_to_old[NeighborList::slot_of(list_.partner[e])];
-        if (oj == kNoOldSlot) continue;
-        bool found = false;
-        Vec3 s = Vec3::Zero();
-        // The old owner may have been either particle; a history is held by its owner, in its frame.
-        for (std::uint32_t oe = old_list.offset[oi]; oe < old_list.offset[oi + 1]; ++oe)
-          if (old_list.touching[oe] && NeighborList::slot_of(old_list.partner[oe]) == oj) {
-            s = old_list.shear[oe];
-            found = true;
-            break;
-          }
-        if (!found)
-          for (std::uint32_t oe = old_list.offset[oj]; oe < old_list.offset[oj + 1]; ++oe)
-            if (old_list.touching[oe] && NeighborList::slot_of(old_list.partner[oe]) == oi) {
-              s = transforms[NeighborList::image_of(old_list.partner[oe])].unrotate(-old_list.shear[oe]);
-              found = true;
-              break;
-            }
-        if (!found) continue;
-        list_.shear[e] = turn.rotate(s);
-        list_.touching[e] = 1;
+  std::vector<std::uint32_t> old_to_new(old_list.particles(), kNoOldSlot);
+  for (std::uint32_t k = 0; k < new_to_old.size(); ++k)
+    if (new_to_old[k] != kNoOldSlot) old_to_new[new_to_old[k]] = k;
+  auto find = [&](std::uint32_t owner, std::uint32_t partner) -> std::uint32_t {
+    for (std::uint32_t e = list_.offset[owner]; e < list_.offset[owner + 1]; ++e)
+      if (NeighborList::slot_of(list_.partner[e]) == partner) return e;
+    return kNoOldSlot;
+  };
+  const std::size_t old_n = old_list.particles();
+  const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(layout_.count, old_n / 256 + 1));
+  // Every pair has exactly one new entry, so the chunks write disjoint entries.
+  parallel_->for_each(chunks, [&](std::size_t c) {
+    for (std::size_t oi = old_n * c / chunks; oi < old_n * (c + 1) / chunks; ++oi) {
+      const std::uint32_t ni = old_to_new[oi];
+      if (ni == kNoOldSlot) continue;
+      for (std::uint32_t oe = old_list.offset[oi]; oe < old_list.offset[oi + 1]; ++oe) {
+        if (!old_list.touching[oe]) continue;
+        const std::uint32_t nj = old_to_new[NeighborList::slot_of(old_list.partner[oe])];
+        if (nj == kNoOldSlot) continue;
+        const Vec3& s = old_list.shear[oe];
+        if (const std::uint32_t e = find(ni, nj); e != kNoOldSlot) {
+          list_.shear[e] = transforms[remap_code[ni]].rotate(s);
+          list_.touching[e] = 1;
+        } else if (const std::uint32_t f = find(nj, ni); f != kNoOldSlot) {
+          // The partner owns the pair now: the history seen from it is -s, turned into its frame.
+          const Vec3 seen = transforms[NeighborList::image_of(old_list.partner[oe])].unrotate(-s);
+          list_.shear[f] = transforms[remap_code[nj]].rotate(seen);
+          list_.touching[f] = 1;
+        }
       }
     }
   });
