@@ -34,6 +34,7 @@ Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 void Simulation::add_wall(Wall wall) {
   if (initialised_) throw std::logic_error("walls must be added before initialise()");
   validate_wall(wall);
+  if (wall_slots_ + wall.slots() > 32) throw std::invalid_argument("at most 32 wall history slots");
   wall.first_slot = wall_slots_;
   wall_slots_ += wall.slots();
   walls_.push_back(std::move(wall));
@@ -47,6 +48,11 @@ void Simulation::set_dt(double dt) {
 void Simulation::set_pair_friction(double mu) {
   if (!(mu >= 0.0)) throw std::invalid_argument("friction must be non-negative");
   settings_.pair.mu = mu;
+}
+
+void Simulation::set_viscous_damping(double rate) {
+  if (!(rate >= 0.0)) throw std::invalid_argument("viscous damping must be non-negative");
+  settings_.viscous_damping = rate;
 }
 
 void Simulation::insert(const ParticleState& p) {
@@ -116,6 +122,7 @@ void Simulation::initialise() {
   if (particles_.size() > NeighborList::kMaxParticles) throw std::invalid_argument("too many particles");
   next_id_ = std::max(next_id_, particles_.max_id() + 1);
   wall_shear_.assign(particles_.size() * wall_slots_, Vec3::Zero());
+  wall_touching_.assign(particles_.size(), 0u);
   x_at_build_ = particles_.x;
   list_ = NeighborList{};
   list_.offset.assign(particles_.size() + 1, 0);
@@ -365,14 +372,20 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
         const double radsum = ri + radius[j];
         gap[k] = dx * dx + dy * dy + dz * dz - radsum * radsum;
       }
+      // Which pairs touch is unpredictable (half of them in a dense packing), so the touching ones are
+      // listed without branches first; a pair that stopped touching (rare) clears its history.
+      std::uint32_t hits[kChunk];
+      std::uint32_t hit_count = 0;
       for (std::uint32_t k = 0; k < n; ++k) {
-        const std::uint32_t e = start + k;
-        if (gap[k] < 0.0) {
-          const std::uint32_t j = partner[e];  // direct: no image bits
-          touch(e, j, 0, xi - xd[3 * j], yi - xd[3 * j + 1], zi - xd[3 * j + 2]);
-        } else {
-          separated(e);
-        }
+        hits[hit_count] = k;
+        hit_count += gap[k] < 0.0;
+      }
+      for (std::uint32_t k = 0; k < n; ++k)
+        if ((gap[k] >= 0.0) & (touching[start + k] != 0)) separated(start + k);
+      for (std::uint32_t h = 0; h < hit_count; ++h) {
+        const std::uint32_t e = start + hits[h];
+        const std::uint32_t j = partner[e];  // direct: no image bits
+        touch(e, j, 0, xi - xd[3 * j], yi - xd[3 * j + 1], zi - xd[3 * j + 2]);
       }
     }
     // Partners seen through a periodic image.
@@ -402,19 +415,28 @@ void Simulation::finish_block(const Law& /*pair_law*/, int b, bool update_histor
     const Wall& wall = walls_[w];
     const Law law{wall.coefficients};
     const Vec3 displacement = wall.motion.velocity * time_;
+    const std::uint32_t wall_bits = ((1u << wall.slots()) - 1u) << wall.first_slot;
     std::visit(
         [&](const auto& shape) {
           for (std::uint32_t i = begin; i < end; ++i) {
             Vec3* history = &wall_shear_[static_cast<std::size_t>(i) * wall_slots_ + wall.first_slot];
+            // One bit per history slot says which slots hold a history, so that a particle away from
+            // the wall costs no read of its (zero) histories.
+            std::uint32_t& bits = wall_touching_[i];
             WallContact contact;
             const bool acts = wall.acts_on(p.group[i]);
             if (!acts || !shape.find_contact(p.x[i], p.radius[i], displacement, contact)) {
-              for (int s = 0; s < shape.slots(); ++s)
-                if (history[s] != Vec3::Zero()) history[s].setZero();
+              if (bits & wall_bits) {
+                for (int s = 0; s < shape.slots(); ++s) history[s].setZero();
+                bits &= ~wall_bits;
+              }
               continue;
             }
-            for (int s = 0; s < shape.slots(); ++s)
-              if (s != contact.slot && history[s] != Vec3::Zero()) history[s].setZero();
+            const std::uint32_t bit = 1u << (wall.first_slot + contact.slot);
+            if (bits & wall_bits & ~bit)
+              for (int s = 0; s < shape.slots(); ++s)
+                if (s != contact.slot) history[s].setZero();
+            bits = (bits & ~wall_bits) | bit;
             const Vec3 point = p.x[i] - contact.geometry.del;
             const Vec3 v_wall = wall.motion.velocity_at(point);
             const ContactKinematics k{p.v[i] - v_wall, p.radius[i] * p.omega[i], p.mass[i]};
@@ -445,6 +467,7 @@ void Simulation::finish_block(const Law& /*pair_law*/, int b, bool update_histor
   const double* __restrict mass = p.mass.data();
   const double* __restrict radius = p.radius.data();
   const Group* __restrict group = p.group.data();
+  const double drag = settings_.viscous_damping;
   double ke = 0.0, max_speed = 0.0;
   bool finite = true;
   for (std::uint32_t i = begin; i < end; ++i) {
@@ -455,6 +478,13 @@ void Simulation::finish_block(const Law& /*pair_law*/, int b, bool update_histor
     }
     for (int a = 0; a < 3; ++a) f[k + a] += mass[i] * g[a];
     if (group[i] != Group::mobile) continue;
+    if (drag != 0.0) {
+      const double inertia = kSphereInertiaFactor * mass[i] * radius[i] * radius[i];
+      for (int a = 0; a < 3; ++a) {
+        f[k + a] -= drag * mass[i] * v[k + a];
+        torque[k + a] -= drag * inertia * omega[k + a];
+      }
+    }
     if (integrate) {
       const double dtfm = dtf * inv_mass[i];
       const double dtirotate = dtfrotate / (radius[i] * radius[i] * mass[i]);

@@ -53,6 +53,9 @@ struct SimulationSettings {
   NeighborSettings neighbor;
   HealthLimits health;
   double reference_impact_speed = 1.0;  // for the collision time quoted in diagnoses
+  // Viscous drag on mobile particles, F = -c m v and T = -c I omega (LAMMPS fix viscous, plus spin):
+  // a preparation aid that brings a packing to rest; zero in every measured phase.
+  double viscous_damping = 0.0;
   int threads = 1;
   ThreadRuntime runtime = ThreadRuntime::tbb;
 };
@@ -92,6 +95,7 @@ class Simulation {
   // Changing dt keeps the state; the next step uses the new value.
   void set_dt(double dt);
   void set_pair_friction(double mu);
+  void set_viscous_damping(double rate);
 
   // Particle changes take effect at the next neighbour rebuild, which they force at the next step.
   void insert(const ParticleState& p);
@@ -140,6 +144,7 @@ class Simulation {
   std::vector<Wall> walls_;
   int wall_slots_ = 0;
   std::vector<Vec3> wall_shear_;  // particle-major: wall_slots_ entries per particle
+  std::vector<std::uint32_t> wall_touching_;  // per particle, bit s: wall history slot s is in use
   DrivenMotion driven_;
   std::unique_ptr<Parallel> parallel_;  // behind a pointer so that a Simulation can be moved
   BlockLayout layout_;

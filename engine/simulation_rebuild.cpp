@@ -34,6 +34,7 @@ void Simulation::rebuild() {
   for (const ParticleState& q : pending_insertions_) {
     p.add(q);
     wall_shear_.resize(wall_shear_.size() + wall_slots_, Vec3::Zero());
+    wall_touching_.push_back(0u);
     x_at_build_.push_back(q.x);
   }
   pending_insertions_.clear();
@@ -115,6 +116,7 @@ void Simulation::rebuild() {
 
   std::vector<Vec3> shear_sorted(order.size() * wall_slots_);
   std::vector<std::uint8_t> remap_sorted(order.size());
+  std::vector<std::uint32_t> touching_sorted(order.size());
   parallel_->for_each(ParticleStore::kArrays + 1, [&](std::size_t k) {
     if (k < ParticleStore::kArrays) {
       p.gather_array(static_cast<int>(k), order);
@@ -124,9 +126,11 @@ void Simulation::rebuild() {
       std::copy_n(wall_shear_.begin() + static_cast<std::ptrdiff_t>(order[n] * wall_slots_), wall_slots_,
                   shear_sorted.begin() + static_cast<std::ptrdiff_t>(n * wall_slots_));
       remap_sorted[n] = remap[order[n]];
+      touching_sorted[n] = wall_touching_[order[n]];
     }
   });
   wall_shear_.swap(shear_sorted);
+  wall_touching_.swap(touching_sorted);
   // Map new slots to the slots the old neighbour lists use.
   std::vector<std::uint32_t> new_to_old(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) new_to_old[k] = order[k] < old_listed ? order[k] : kNoOldSlot;

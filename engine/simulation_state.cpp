@@ -12,7 +12,7 @@ namespace sfrdem {
 
 namespace {
 constexpr char kMagic[8] = {'S', 'F', 'R', 'D', 'E', 'M', 'S', 'T'};
-constexpr std::uint32_t kFormatVersion = 1;
+constexpr std::uint32_t kFormatVersion = 3;
 
 template <class T>
 void put(std::ostream& out, const T& value) {
@@ -66,6 +66,7 @@ void Simulation::save_state(std::ostream& out) const {
   put(out, kFormatVersion);
   put(out, settings_.dt);
   put(out, settings_.pair);
+  put(out, settings_.viscous_damping);
   put(out, time_);
   put(out, step_);
   put(out, removed_);
@@ -84,6 +85,7 @@ void Simulation::save_state(std::ostream& out) const {
   put_vector(out, p.f);
   put_vector(out, p.torque);
   put_vector(out, wall_shear_);
+  put_vector(out, wall_touching_);
   put_vector(out, x_at_build_);
   put_vector(out, list_.offset);
   put_vector(out, list_.image_begin);
@@ -114,6 +116,7 @@ void Simulation::load_state(std::istream& in) {
   if (get<std::uint32_t>(in) != kFormatVersion) throw std::runtime_error("state file has another format version");
   settings_.dt = get<double>(in);
   settings_.pair = get<ContactCoefficients>(in);
+  settings_.viscous_damping = get<double>(in);
   time_ = get<double>(in);
   step_ = get<std::uint64_t>(in);
   removed_ = get<std::uint64_t>(in);
@@ -133,6 +136,7 @@ void Simulation::load_state(std::istream& in) {
   get_vector(in, p.f);
   get_vector(in, p.torque);
   get_vector(in, wall_shear_);
+  get_vector(in, wall_touching_);
   get_vector(in, x_at_build_);
   get_vector(in, list_.offset);
   get_vector(in, list_.image_begin);
@@ -156,7 +160,7 @@ void Simulation::load_state(std::istream& in) {
   const auto steps_seen = get<std::uint64_t>(in);
   monitor_.restore(std::deque<HealthMonitor::Sample>(window.begin(), window.end()), steps_seen);
   const std::size_t n = p.id.size();
-  if (p.x.size() != n || list_.offset.size() != n + 1 || wall_shear_.size() != n * wall_slots_ ||
+  if (p.x.size() != n || list_.offset.size() != n + 1 || wall_shear_.size() != n * wall_slots_ || wall_touching_.size() != n ||
       layout_.start.size() != static_cast<std::size_t>(layout_.count) + 1 || layout_.start.back() != n)
     throw std::runtime_error("state file is inconsistent");
   tallies_.assign(layout_.count, BlockTally{});

@@ -17,14 +17,14 @@ bool PlaneWall::find_contact(const Vec3& x, double radius, const Vec3& displacem
   const Vec3 projection = x - h * normal;
   bool over_hole = false;
   Vec3 rim_point;
-  if (hole == Hole::slot) {
+  if (hole_open && hole == Hole::slot) {
     const double across = (projection - (hole_centre + displacement)).dot(slot_across);
     if (std::fabs(across) < hole_half_width) {
       over_hole = true;
       // Nearest rim line lies on the same side of the slot's centre line.
       rim_point = projection + ((across >= 0.0 ? hole_half_width : -hole_half_width) - across) * slot_across;
     }
-  } else if (hole == Hole::circle) {
+  } else if (hole_open && hole == Hole::circle) {
     const Vec3 c = hole_centre + displacement;
     const Vec3 in_plane = projection - c;
     const double rho = in_plane.norm();

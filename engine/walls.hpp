@@ -41,6 +41,7 @@ struct PlaneWall {
   Vec3 slot_across = Vec3::UnitX();
   double hole_half_width = 0.0;  // slot
   double hole_radius = 0.0;      // circle
+  bool hole_open = true;         // a closed hole is solid plane (a silo orifice before the drain)
 
   int slots() const { return hole == Hole::none ? 1 : 2; }
   bool find_contact(const Vec3& x, double radius, const Vec3& displacement, WallContact& out) const;
@@ -67,12 +68,14 @@ struct Wall {
   WallShape shape;
   ContactCoefficients coefficients;  // in the law's own (LAMMPS) normalisation
   WallMotion motion;
+  bool enabled = true;  // a disabled wall touches nothing (a wall a scene puts in place later)
   bool acts_on_mobile = true;
   bool acts_on_driven = false;
   int first_slot = 0;  // into the per-particle wall history, set by the simulation
 
   int slots() const { return std::visit([](const auto& s) { return s.slots(); }, shape); }
   bool acts_on(Group g) const {
+    if (!enabled) return false;
     return g == Group::mobile ? acts_on_mobile : (g == Group::driven ? acts_on_driven : false);
   }
 };

@@ -11,7 +11,8 @@ namespace sfrdem::scenarios {
 
 std::unique_ptr<Simulation> make_simulation(const io::Config& config, int threads) {
   auto simulation = std::make_unique<Simulation>(io::simulation_settings(config, threads));
-  for (auto& wall : io::walls_from(config, "walls")) simulation->add_wall(std::move(wall));
+  if (config.has("walls"))
+    for (auto& wall : io::walls_from(config, "walls")) simulation->add_wall(std::move(wall));
   return simulation;
 }
 

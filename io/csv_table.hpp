@@ -1,0 +1,24 @@
+#pragma once
+// A small CSV table built in memory and written atomically; numbers keep full precision.
+#include <string>
+#include <vector>
+
+namespace sfrdem::io {
+
+class CsvTable {
+ public:
+  explicit CsvTable(std::vector<std::string> columns);
+  void add_row(const std::vector<double>& values);
+  std::size_t rows() const { return rows_.size(); }
+  std::string text() const;
+  void write(const std::string& path) const;  // atomically
+  // The rows are state of a run that is checkpointed.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<std::vector<double>> rows_;
+};
+
+}  // namespace sfrdem::io

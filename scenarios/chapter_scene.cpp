@@ -1,0 +1,236 @@
+#include "scenarios/chapter_scene.hpp"
+
+#include "engine/profile_serialization.hpp"
+#include "io/atomic_file.hpp"
+#include "io/lammps_files.hpp"
+#include "scenarios/packing/loose_fill.hpp"
+#include "scenarios/run/interrupt.hpp"
+#include "scenarios/scene_builder.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace sfrdem::scenarios {
+
+namespace fs = std::filesystem;
+
+ChapterScene::ChapterScene(io::Config config, std::string name) : config_(std::move(config)), name_(std::move(name)) {}
+
+void ChapterScene::record_thermo(const Simulation& s) {
+  const double n = std::max<double>(1.0, static_cast<double>(s.particles().size()));
+  thermo_.add_row({s.time(), static_cast<double>(s.particles().size()), s.last_health().kinetic_energy / n,
+                   static_cast<double>(s.statistics().touching_pairs), s.last_health().max_overlap_fraction,
+                   static_cast<double>(s.removed_count()), static_cast<double>(s.statistics().rebuilds)});
+}
+
+void ChapterScene::after_step(const Simulation& s) {
+  if (s.time() >= next_thermo_ - 0.5 * s.dt()) {
+    record_thermo(s);
+    next_thermo_ += config_.number("output.thermo_every");
+  }
+  outputs_->write_due(s);
+}
+
+void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
+  output_dir_ = options.output_dir;
+  auto simulation = make_simulation(config_, options.threads);
+  Simulation& sim = *simulation;
+  build(sim);
+  const auto [box_lo, box_hi] = dump_box();
+  outputs_ = std::make_unique<ParticleOutputs>(
+      output_dir_, ParticleOutputSettings{config_.number("output.dump_every"), config_.number("output.vtk_every"), 0.0, 0.0},
+      box_lo, box_hi);
+  InterruptGuard guard;
+  SceneRun run(sim, output_dir_, config_.number("output.checkpoint_every"), [this](std::ostream& out) { save_state(out); });
+  if (options.resume) {
+    SceneRun::restore(output_dir_, sim, [this](std::istream& in) { load_state(in); });
+    spdlog::info("{}: resumed at t = {:.3f} tau (phase {})", name_, sim.time(), phase_);
+  } else {
+    const std::string method = config_.text("packing.method");
+    if (method == "generate") {
+      LooseFillSettings fill;
+      fill.region = fill_region();
+      fill.count = particle_count();
+      fill.packing_fraction = config_.number("packing.generate.fraction");
+      fill.diameter = config_.number("particles.diameter");
+      fill.density = config_.number("particles.density");
+      fill.seed = static_cast<std::uint64_t>(config_.integer("seed"));
+      for (const ParticleState& p : loose_fill(fill)) sim.particles().add(p);
+      phase_ = kSettle;
+    } else if (method == "file") {
+      const std::string file = path_relative_to(config_.file(), config_.text("packing.file"));
+      if (config_.text("packing.file").empty()) config_.error("packing.file", "is required when packing.method is file");
+      io::LammpsParticles loaded;
+      try {
+        loaded = io::read_lammps_dump(file);
+      } catch (const std::runtime_error& e) {
+        config_.error("packing.file", e.what());
+      }
+      for (const ParticleState& p : loaded.particles) sim.particles().add(p);
+      phase_ = kSettle;
+    }
+    try {
+      sim.initialise();
+    } catch (const std::invalid_argument& e) {
+      config_.error("", e.what());
+    }
+  }
+  make_packing(sim, run);
+  run_scene_phases(sim, run);
+  record_thermo(sim);
+  run.checkpoint();
+  thermo_.write((fs::path(output_dir_) / "thermo.csv").string());
+
+  nlohmann::json& results = manifest.data()["results"];
+  const auto& st = sim.statistics();
+  results["particles"] = sim.particles().size();
+  results["removed"] = sim.removed_count();
+  results["simulated_tau"] = sim.time();
+  results["packing"] = {{"particles", packing_stats_.particles}, {"bed_height", packing_stats_.bed_height},
+                        {"bulk_fraction", packing_stats_.bulk_fraction}, {"mean_fraction", packing_stats_.mean_fraction},
+                        {"settled_at", settled_time_}};
+  results["cost"] = {{"steps", st.steps},
+                     {"particle_steps", st.particle_steps},
+                     {"wall_seconds", st.wall_seconds},
+                     {"particle_steps_per_second", st.particle_steps_per_second()},
+                     {"neighbor_rebuilds", st.rebuilds},
+                     {"bytes_per_particle", sim.bytes_per_particle()},
+                     {"contacts_per_particle", 2.0 * st.touching_pairs / std::max<double>(1.0, sim.particles().size())},
+                     {"listed_pairs_per_particle", st.listed_pairs / std::max<double>(1.0, sim.particles().size())},
+                     {"wall_contacts", st.wall_contacts},
+                     {"rebuild_seconds", st.rebuild_seconds},
+                     {"integrate_seconds", st.integrate_seconds},
+                     {"force_seconds", st.force_seconds},
+                     {"threads", options.threads}};
+  write_results(sim, output_dir_, results);
+  manifest.write();
+}
+
+void ChapterScene::make_packing(Simulation& sim, SceneRun& run) {
+  const std::string method = config_.text("packing.method");
+  if (phase_ == kFill) {
+    if (!pourer_) {
+      pourer_ = std::make_unique<Pourer>(pour_settings(), sim.time());
+      spdlog::info("{}: pouring {} particles at {}/tau; the last is due at t = {:.1f} tau", name_, particle_count(),
+                   config_.number("packing.pour.rate"), pourer_->scheduled_end());
+    }
+    run.advance(
+        "pour", INFINITY,
+        [&] {
+          pourer_->insert_due(sim);
+          after_step(sim);
+        },
+        [&] { return pourer_->done(); });
+    settle_until_ = sim.time() + config_.number("packing.settle_time");
+    phase_ = kSettle;
+  }
+  if (phase_ == kSettle) {
+    if (method == "pour") {
+      run.advance("settle", settle_until_, [&] { after_step(sim); });
+    } else {
+      // Let the loose fill fall freely for twice the free-fall time from its top, then apply a
+      // viscous drag until it is quiet. The drag is needed: with the default Hertz law and no
+      // tangential damping, sticking contacts keep a packing trembling at KE/N ~ 1e-5 indefinitely
+      // (the Hertz factor makes the tangential spring non-conservative), exactly as in LAMMPS.
+      double top = 0.0;
+      for (const Vec3& x : sim.particles().x) top = std::max(top, x.z());
+      const double g = std::max(sim.settings().gravity.norm(), 1e-12);
+      // A packing read from a file is already down.
+      if (settle_until_ == 0.0) settle_until_ = sim.time() + (method == "file" ? 0.0 : 2.0 * std::sqrt(2.0 * top / g));
+      const double threshold = config_.number("packing.settle_ke");
+      const double n = std::max<double>(1.0, static_cast<double>(sim.particles().size()));
+      run.advance("fall", settle_until_, [&] { after_step(sim); });
+      sim.set_viscous_damping(config_.number("packing.settle_drag"));
+      run.advance("settle", settle_until_ + config_.number("packing.max_settle_time"), [&] { after_step(sim); },
+                  [&] { return sim.last_health().kinetic_energy / n < threshold; });
+      sim.set_viscous_damping(0.0);
+      if (sim.last_health().kinetic_energy / n >= threshold)
+        spdlog::warn("{}: the packing did not settle below {} m d^2/tau^2 per particle within packing.max_settle_time",
+                     name_, threshold);
+    }
+    settled_time_ = sim.time();
+    packing_stats_ = packing_stats(sim.particles(), fill_region().base_area());
+    spdlog::info("{}: packing settled at t = {:.2f} tau: {} particles, bed height {:.2f} d, bulk fraction {:.4f}",
+                 name_, settled_time_, packing_stats_.particles, packing_stats_.bed_height, packing_stats_.bulk_fraction);
+    if (config_.boolean("packing.save")) {
+      const auto [lo, hi] = dump_box();
+      const auto& b = sim.boundaries();
+      io::write_atomically((fs::path(output_dir_) / "packing.dump").string(), [&](std::ostream& o) {
+        io::write_lammps_dump(o, {static_cast<long long>(sim.step_count()), lo, hi, {b.periodic(0), b.periodic(1), b.periodic(2)}},
+                              sim.particles());
+      });
+      const nlohmann::json info = {{"scenario", name_},
+                                   {"method", method},
+                                   {"particles", packing_stats_.particles},
+                                   {"bed_height", packing_stats_.bed_height},
+                                   {"bulk_fraction", packing_stats_.bulk_fraction},
+                                   {"mean_fraction", packing_stats_.mean_fraction},
+                                   {"kinetic_energy_per_particle", packing_stats_.kinetic_energy_per_particle},
+                                   {"time", settled_time_},
+                                   {"contact", config_.json()["contact"]}};
+      io::write_atomically((fs::path(output_dir_) / "packing.json").string(),
+                           [&](std::ostream& o) { o << info.dump(2) << "\n"; });
+    }
+    on_packing_settled(sim);
+    phase_ = kFirstScenePhase;
+    run.checkpoint();
+  }
+}
+
+PourSettings ChapterScene::pour_settings() const {
+  PourSettings pour;
+  pour.region = fill_region();
+  pour.region.z_lo = config_.number("packing.pour.z_lo");
+  pour.region.z_hi = config_.number("packing.pour.z_hi");
+  pour.rate = config_.number("packing.pour.rate");
+  pour.interval = config_.number("packing.pour.interval");
+  pour.count = particle_count();
+  pour.diameter = config_.number("particles.diameter");
+  pour.density = config_.number("particles.density");
+  pour.seed = static_cast<std::uint64_t>(config_.integer("seed"));
+  return pour;
+}
+
+void ChapterScene::save_state(std::ostream& out) const {
+  binary::put_u64(out, static_cast<std::uint64_t>(phase_));
+  const bool pouring = phase_ == kFill && pourer_;
+  binary::put_u64(out, pouring ? 1 : 0);
+  if (pouring) pourer_->save(out);
+  binary::put_f64(out, settle_until_);
+  binary::put_f64(out, settled_time_);
+  binary::put_u64(out, packing_stats_.particles);
+  binary::put_f64(out, packing_stats_.bed_height);
+  binary::put_f64(out, packing_stats_.bulk_fraction);
+  binary::put_f64(out, packing_stats_.mean_fraction);
+  binary::put_f64(out, packing_stats_.kinetic_energy_per_particle);
+  binary::put_f64(out, next_thermo_);
+  thermo_.save(out);
+  outputs_->save(out);
+  save_scene_state(out);
+}
+
+void ChapterScene::load_state(std::istream& in) {
+  binary::Reader r(in, "checkpoint");
+  phase_ = static_cast<int>(r.u64());
+  pourer_.reset();
+  if (r.u64()) {
+    pourer_ = std::make_unique<Pourer>(pour_settings(), 0.0);
+    pourer_->load(in);
+  }
+  settle_until_ = r.f64();
+  settled_time_ = r.f64();
+  packing_stats_.particles = r.u64();
+  packing_stats_.bed_height = r.f64();
+  packing_stats_.bulk_fraction = r.f64();
+  packing_stats_.mean_fraction = r.f64();
+  packing_stats_.kinetic_energy_per_particle = r.f64();
+  next_thermo_ = r.f64();
+  thermo_.load(in);
+  outputs_->load(in);
+  load_scene_state(in);
+}
+
+}  // namespace sfrdem::scenarios

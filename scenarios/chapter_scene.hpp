@@ -1,0 +1,73 @@
+#pragma once
+// What the chapter's two scenes share: a packing made by pouring (as the thesis), by the fast
+// generator, or read from a file, and settled; then the scene's own phases; thermo output, particle
+// files, checkpoints and resume. A scene supplies its geometry and its phases through the hooks.
+#include "engine/simulation.hpp"
+#include "io/csv_table.hpp"
+#include "scenarios/packing/packing_stats.hpp"
+#include "scenarios/packing/pour.hpp"
+#include "scenarios/run/particle_outputs.hpp"
+#include "scenarios/run/scene_run.hpp"
+#include "scenarios/scenario.hpp"
+
+#include <memory>
+#include <optional>
+
+namespace sfrdem::scenarios {
+
+class ChapterScene : public Scenario {
+ public:
+  void run(const RunOptions& options, io::Manifest& manifest) override;
+
+ protected:
+  explicit ChapterScene(io::Config config, std::string name);
+
+  // The scene's geometry: walls (added before initialise), boundaries, driven motion.
+  virtual void build(Simulation& simulation) = 0;
+  // Where the packing goes: the generator fills it, the pour inserts at its top.
+  virtual FillRegion fill_region() const = 0;
+  virtual std::uint64_t particle_count() const = 0;
+  // Called once, when the packing has settled (before the scene's own phases).
+  virtual void on_packing_settled(Simulation&) {}
+  // The scene's phases after the packing; `run` can checkpoint and is interrupted through it.
+  virtual void run_scene_phases(Simulation& simulation, SceneRun& run) = 0;
+  virtual void save_scene_state(std::ostream& out) const = 0;
+  virtual void load_scene_state(std::istream& in) = 0;
+  virtual void write_results(const Simulation& simulation, const std::string& dir, nlohmann::json& results) = 0;
+  // Box for dumps (LAMMPS needs one).
+  virtual std::pair<Vec3, Vec3> dump_box() const = 0;
+
+  // For the scene's phases: after every step, record thermo and write particle files that are due.
+  void after_step(const Simulation& simulation);
+  const io::Config& config() const { return config_; }
+  const std::string& name() const { return name_; }
+  const std::string& output_dir() const { return output_dir_; }
+  int phase() const { return phase_; }
+  void set_phase(int phase) { phase_ = phase; }
+  double settled_time() const { return settled_time_; }
+  const PackingStats& packing() const { return packing_stats_; }
+
+  static constexpr int kFill = 0, kSettle = 1, kFirstScenePhase = 2;
+
+ private:
+  void make_packing(Simulation& simulation, SceneRun& run);
+  PourSettings pour_settings() const;
+  void save_state(std::ostream& out) const;
+  void load_state(std::istream& in);
+  void record_thermo(const Simulation& simulation);
+
+  io::Config config_;
+  std::string name_;
+  std::string output_dir_;
+  int phase_ = kFill;
+  std::unique_ptr<Pourer> pourer_;
+  double settle_until_ = 0.0;  // pour: end of the settle; generate and file: end of the free fall
+  double settled_time_ = 0.0;
+  PackingStats packing_stats_;
+  double next_thermo_ = 0.0;
+  io::CsvTable thermo_{{"time", "particles", "kinetic_energy_per_particle", "touching_pairs", "max_overlap",
+                        "removed", "rebuilds"}};
+  std::unique_ptr<ParticleOutputs> outputs_;
+};
+
+}  // namespace sfrdem::scenarios

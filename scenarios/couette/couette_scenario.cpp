@@ -1,0 +1,322 @@
+// The annular Couette shear cell of the thesis (dem.md §5): a packing in a cylindrical container on a
+// frictionless floor is carved into a driven band r_in - 4d < r < r_in rotating rigidly at omega, a
+// mobile gap, and a frozen rough layer r_out < r < r_out + 4d; the core is replaced by a static
+// cylindrical wall. Measures omega(r)/omega by the displacement method, in the thesis's slice and in
+// thin height slices. Optionally only a wedge of the ring is simulated, with rotationally periodic faces.
+#include "engine/displacement_profiles.hpp"
+#include "engine/profile_serialization.hpp"
+#include "io/csv_table.hpp"
+#include "io/engine_config.hpp"
+#include "io/snapshot_file.hpp"
+#include "scenarios/chapter_scene.hpp"
+#include "scenarios/scene_schema.hpp"
+#include "sfr/profile_fits.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace sfrdem::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+using io::Range;
+
+io::Schema couette_schema() {
+  io::Schema s = io::engine_schema();
+  s.include(packing_schema(4848.0, 48.0, 322.0));
+  s.include(output_schema());
+  s.integer("seed", 1, Range::at_least(0), "random seed of the packing");
+  s.number("geometry.container_radius", 64.0, "d", Range::positive(), "the cylindrical container the packing is poured into");
+  s.number("geometry.inner_radius", 40.0, "d", Range::positive(), "r_in: the driven band ends here");
+  s.number("geometry.outer_radius", 60.0, "d", Range::positive(), "r_out: the frozen layer starts here");
+  s.number("geometry.band_thickness", 4.0, "d", Range::positive(), "the driven band is r_in - this < r < r_in");
+  s.number("geometry.frozen_thickness", 4.0, "d", Range::positive(), "the frozen layer is r_out < r < r_out + this");
+  s.number("geometry.wedge_angle", 360.0, "degrees", Range::left_open(0.0, 360.0),
+           "simulate this angle of the ring with rotationally periodic faces (360: the full ring)");
+  s.number("geometry.floor_friction", 0.0, "", Range::non_negative(), "friction of the floor (the thesis: frictionless)");
+  s.nullable_number("geometry.wall_friction", "", Range::non_negative(),
+                    "friction of the container and the inner wall; null: contact.mu (the thesis)");
+  s.integer("particles.count", 160000, Range::at_least(1),
+            "particles of a full container (the thesis: 160,000); a wedge, or a generated packing that fills only "
+            "the kept annulus, gets the same number per area");
+  s.number("particles.diameter", 1.0, "d", Range::positive(), "particle diameter");
+  s.number("particles.density", 6.0 / M_PI, "m/d^3", Range::positive(), "solid density (6/pi: m = 1)");
+  s.number("shear.angular_velocity", 0.01, "1/tau", Range::positive(), "omega of the driven band");
+  s.nullable_number("shear.duration", "tau", Range::positive(), "shearing time; null: 11/omega (1100 tau at 0.01)");
+  s.nullable_number("measure.window_start", "tau", Range::non_negative(), "averaging window from the start of shearing; null: 5/omega");
+  s.nullable_number("measure.window_end", "tau", Range::positive(), "end of the window; null: 11/omega");
+  s.nullable_number("measure.snapshot_every", "tau", Range::positive(), "frame interval; null: 0.02/omega (2 tau at 0.01)");
+  s.integer("measure.blocks", 10, Range::at_least(1), "time blocks of the window, for the statistical uncertainty");
+  s.number("measure.bin_width", 0.5, "d", Range::positive(), "radial bin width");
+  s.number("measure.slice_lo", 3.0, "d", Range::any(), "measurement slice: slice_lo < z < slice_hi");
+  s.number("measure.slice_hi", 8.0, "d", Range::any(), "top of the measurement slice");
+  s.number_list("measure.height_slices", std::vector<double>{1, 3, 5, 7, 9}, "d", Range::any(),
+                "bottoms of the 1 d thick slices of the height study");
+  s.boolean("measure.write_snapshots", true, "write the frames as binary snapshots in snapshots/");
+  s.text("measure.from", "in_situ", {"in_situ", "snapshots"},
+         "profiles from frames captured in memory or read back from the snapshot files (the same numbers)");
+  s.nullable_number("measure.fit_lo", "d", Range::positive(), "half-width fit window lo < r < hi; null: r_in + 5");
+  s.nullable_number("measure.fit_hi", "d", Range::positive(), "null: min(r_in + 18, r_out - 2) (45 < r < 58 for 40/60)");
+  return s;
+}
+
+double or_default(const io::Config& c, const std::string& key, double fallback) {
+  return c.is_null(key) ? fallback : c.number(key);
+}
+
+class CouetteScenario : public ChapterScene {
+ public:
+  explicit CouetteScenario(const io::Config& c) : ChapterScene(c, "couette") {
+    container_ = c.number("geometry.container_radius");
+    r_in_ = c.number("geometry.inner_radius");
+    r_out_ = c.number("geometry.outer_radius");
+    band_ = c.number("geometry.band_thickness");
+    frozen_ = c.number("geometry.frozen_thickness");
+    omega_ = c.number("shear.angular_velocity");
+    wedge_ = c.number("geometry.wedge_angle") * M_PI / 180.0;
+    if (r_in_ >= r_out_) c.error("geometry.inner_radius", "r_in must be smaller than r_out");
+    if (r_in_ - band_ <= 0.0) c.error("geometry.band_thickness", "the driven band would reach the axis");
+    if (r_out_ + frozen_ > container_ + 1e-9)
+      c.error("geometry.frozen_thickness", "the frozen layer would reach beyond the container");
+    duration_ = or_default(c, "shear.duration", 11.0 / omega_);
+    window_lo_ = or_default(c, "measure.window_start", 5.0 / omega_);
+    window_hi_ = or_default(c, "measure.window_end", 11.0 / omega_);
+    frame_every_ = or_default(c, "measure.snapshot_every", 0.02 / omega_);
+    if (window_hi_ <= window_lo_) c.error("measure.window_end", "must be later than the window start");
+    if (window_hi_ > duration_ + 1e-9) c.error("measure.window_end", "lies beyond the shearing time");
+    if (c.number("measure.slice_hi") <= c.number("measure.slice_lo")) c.error("measure.slice_hi", "must exceed slice_lo");
+    if (c.text("measure.from") == "snapshots" && !c.boolean("measure.write_snapshots"))
+      c.error("measure.from", "snapshots needs measure.write_snapshots");
+    fit_lo_ = or_default(c, "measure.fit_lo", r_in_ + 5.0);
+    fit_hi_ = or_default(c, "measure.fit_hi", std::min(r_in_ + 18.0, r_out_ - 2.0));
+    if (!(fit_lo_ > r_in_ && fit_hi_ < r_out_ && fit_lo_ < fit_hi_))
+      c.error("measure.fit_lo", "the fit window must lie inside the gap r_in < r < r_out");
+    generated_ = c.text("packing.method") != "pour";
+    // A wedge cannot hold the axis (a particle there would meet its own image), so in a wedge the
+    // core is left out from the start, behind the inner wall, as a generated packing does anyway.
+    core_excluded_ = generated_ || wedge_ < 2.0 * M_PI - 1e-12;
+    profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(0.0));
+  }
+
+ protected:
+  void build(Simulation& sim) override {
+    const io::ContactInput contact = io::contact_input(config());
+    auto wall_coefficients = [&](double mu) {
+      io::ContactInput w = contact;
+      w.coefficients.mu = mu;
+      return io::engine_coefficients(w, /*wall=*/true);
+    };
+    const double mu_wall = or_default(config(), "geometry.wall_friction", contact.coefficients.mu);
+    auto cylinder = [&](const std::string& name, double radius, CylinderWall::Side side) {
+      Wall w;
+      w.name = name;
+      CylinderWall c;
+      c.radius = radius;
+      c.side = side;
+      w.shape = c;
+      w.coefficients = wall_coefficients(mu_wall);
+      return w;
+    };
+    // A generated packing fills only the kept annulus, so the container closes at r_out + 4d.
+    sim.add_wall(cylinder("container", generated_ ? r_out_ + frozen_ : container_, CylinderWall::Side::inside));
+    Wall floor;
+    floor.name = "floor";
+    PlaneWall p;
+    floor.shape = p;
+    floor.coefficients = wall_coefficients(config().number("geometry.floor_friction"));
+    sim.add_wall(floor);
+    Wall inner = cylinder("inner wall", r_in_ - band_, CylinderWall::Side::outside);
+    inner.enabled = core_excluded_;  // the thesis adds it when the core is deleted
+    inner_wall_ = sim.walls().size();
+    sim.add_wall(inner);
+    if (wedge_ < 2.0 * M_PI - 1e-12) sim.boundaries().set_wedge(wedge_, Vec3::Zero());
+  }
+
+  FillRegion fill_region() const override {
+    FillRegion r;
+    r.shape = FillRegion::Shape::annulus;
+    r.r_lo = core_excluded_ ? r_in_ - band_ : 0.0;
+    r.r_hi = generated_ ? r_out_ + frozen_ : container_;
+    r.angle = wedge_ < 2.0 * M_PI - 1e-12 ? wedge_ : 2.0 * M_PI;
+    r.z_lo = 0.0;
+    return r;
+  }
+  std::uint64_t particle_count() const override {
+    // The thesis's number per unit floor area, over the region filled.
+    const double full = M_PI * container_ * container_;
+    return static_cast<std::uint64_t>(std::llround(config().integer("particles.count") * fill_region().base_area() / full));
+  }
+  std::pair<Vec3, Vec3> dump_box() const override {
+    return {Vec3(-container_, -container_, -1.0), Vec3(container_, container_, config().number("packing.pour.z_hi") + 1.0)};
+  }
+
+  void run_scene_phases(Simulation& sim, SceneRun& run) override {
+    if (phase() == kFirstScenePhase) {
+      carve(sim);
+      t_shear_ = sim.time();
+      next_frame_ = t_shear_;
+      profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(t_shear_));
+      set_phase(kShear);
+      run.checkpoint();
+    }
+    sim.wall(inner_wall_).enabled = true;
+    sim.driven_motion() = DrivenMotion{Vec3::Zero(), Vec3::UnitZ(), omega_, Vec3::Zero()};
+    if (phase() == kShear) {
+      if (config().boolean("measure.write_snapshots")) fs::create_directories(fs::path(output_dir()) / "snapshots");
+      run.advance("shear", t_shear_ + duration_, [&] {
+        if (sim.time() >= next_frame_ - 0.5 * sim.dt()) {
+          if (config().boolean("measure.write_snapshots"))
+            io::write_snapshot((fs::path(output_dir()) / "snapshots" / fmt::format("snapshot.{:09d}.bin", sim.step_count())).string(),
+                               io::snapshot_of(sim, false));
+          if (config().text("measure.from") == "in_situ") profiles_->add_frame(capture_positions(sim));
+          next_frame_ += frame_every_;
+        }
+        after_step(sim);
+      });
+      set_phase(kDone);
+    }
+  }
+
+  void save_scene_state(std::ostream& out) const override {
+    binary::put_f64(out, t_shear_);
+    binary::put_f64(out, next_frame_);
+    binary::put_u64(out, carved_.removed);
+    binary::put_u64(out, carved_.frozen);
+    binary::put_u64(out, carved_.driven);
+    binary::put_u64(out, carved_.mobile);
+    profiles_->save(out);
+  }
+  void load_scene_state(std::istream& in) override {
+    binary::Reader r(in, "checkpoint (couette)");
+    t_shear_ = r.f64();
+    next_frame_ = r.f64();
+    carved_.removed = r.u64();
+    carved_.frozen = r.u64();
+    carved_.driven = r.u64();
+    carved_.mobile = r.u64();
+    profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(t_shear_));
+    profiles_->load(in);
+  }
+
+  void write_results(const Simulation& sim, const std::string& dir, nlohmann::json& results) override;
+
+ private:
+  static constexpr int kShear = kFirstScenePhase + 1, kDone = kFirstScenePhase + 2;
+
+  CouetteProfileSettings profile_settings(double t_shear) const {
+    CouetteProfileSettings s;
+    s.window = {t_shear + window_lo_, t_shear + window_hi_, static_cast<int>(config().integer("measure.blocks"))};
+    s.r_lo = r_in_;
+    s.r_hi = r_out_;
+    s.bin_width = config().number("measure.bin_width");
+    s.measurement_slice = {config().number("measure.slice_lo"), config().number("measure.slice_hi")};
+    s.height_slice_starts = config().numbers("measure.height_slices");
+    s.inner_radius = r_in_;
+    s.wall_angular_velocity = omega_;
+    return s;
+  }
+
+  // Groups are fixed once, by radius, at the start of shearing (dem.md §5.2, D6).
+  void carve(Simulation& sim) {
+    auto& p = sim.particles();
+    auto radius = [&](std::size_t i) { return std::hypot(p.x[i].x(), p.x[i].y()); };
+    const double core = r_in_ - band_, rim = r_out_ + frozen_;
+    const std::size_t before = p.size();
+    sim.remove_where([&](std::size_t i) { return radius(i) < core || radius(i) > rim; });
+    carved_ = {};
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double r = radius(i);
+      if (r < core || r > rim) continue;
+      if (r > r_out_) {
+        sim.set_group(i, Group::frozen);
+        ++carved_.frozen;
+      } else if (r < r_in_) {
+        sim.set_group(i, Group::driven);
+        ++carved_.driven;
+      } else {
+        ++carved_.mobile;
+      }
+    }
+    carved_.removed = before - carved_.frozen - carved_.driven - carved_.mobile;
+    spdlog::info("couette: carved the cell: {} mobile, {} driven, {} frozen, {} deleted", carved_.mobile, carved_.driven,
+                 carved_.frozen, carved_.removed);
+  }
+
+  struct Carving {
+    std::uint64_t removed = 0, frozen = 0, driven = 0, mobile = 0;
+  };
+  double container_, r_in_, r_out_, band_, frozen_, omega_, wedge_;
+  double duration_, window_lo_, window_hi_, frame_every_, fit_lo_, fit_hi_;
+  bool generated_, core_excluded_;
+  std::size_t inner_wall_ = 0;
+  double t_shear_ = 0.0, next_frame_ = 0.0;
+  Carving carved_;
+  std::unique_ptr<CouetteVelocityProfiles> profiles_;
+};
+
+// A half-width fit that reports NaN instead of failing when the profile has too few positive points.
+sfr::HalfWidthFit half_width_of(const sfr::Profile& p, sfr::FitWindow window, sfr::FitQuantity quantity) {
+  try {
+    return sfr::fit_half_width(p, window, quantity, sfr::FitQuantity::linear);
+  } catch (const std::exception&) {
+    sfr::HalfWidthFit none;
+    none.half_width = NAN;
+    return none;
+  }
+}
+
+void CouetteScenario::write_results(const Simulation&, const std::string& dir, nlohmann::json& results) {
+  if (config().text("measure.from") == "snapshots") {
+    profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(t_shear_));
+    std::vector<std::string> files;
+    for (const auto& entry : fs::directory_iterator(fs::path(dir) / "snapshots"))
+      if (entry.path().extension() == ".bin") files.push_back(entry.path().string());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) profiles_->add_frame(io::read_snapshot(f).positions);
+  }
+  io::CsvTable table({"slice_lo", "slice_hi", "r", "omega_over_omega_w", "omega_uncertainty", "v_over_v_w",
+                      "v_uncertainty", "samples"});
+  for (std::size_t k = 0; k < profiles_->slice_count(); ++k) {
+    const sfr::Profile w = profiles_->angular_profile(k), v = profiles_->linear_profile(k);
+    for (std::size_t b = 0; b < w.size(); ++b)
+      table.add_row({profiles_->slice(k).lo, profiles_->slice(k).hi, w.position[b], w.value[b],
+                     w.uncertainty.empty() ? NAN : w.uncertainty[b], v.value[b],
+                     v.uncertainty.empty() ? NAN : v.uncertainty[b], w.samples[b]});
+  }
+  table.write((fs::path(dir) / "profiles.csv").string());
+
+  const sfr::FitWindow window{fit_lo_, fit_hi_};
+  nlohmann::json fits;
+  for (const auto quantity : {sfr::FitQuantity::linear, sfr::FitQuantity::angular}) {
+    const sfr::Profile v = profiles_->linear_profile(0);
+    const auto fit = half_width_of(v, window, quantity);
+    std::vector<double> per_block;
+    for (const auto& b : profiles_->block_linear_profiles(0)) per_block.push_back(half_width_of(b, window, quantity).half_width);
+    const BlockEstimate e = estimate_from_blocks(per_block);
+    fits[quantity == sfr::FitQuantity::linear ? "linear" : "angular"] = {
+        {"half_width", fit.half_width}, {"uncertainty", e.standard_error}, {"points", fit.points}, {"skipped", fit.skipped}};
+  }
+  results["couette"] = {{"shear_started_at", t_shear_},
+                        {"mobile", carved_.mobile},
+                        {"driven", carved_.driven},
+                        {"frozen", carved_.frozen},
+                        {"deleted_at_carving", carved_.removed},
+                        {"wedge_angle_degrees", wedge_ * 180.0 / M_PI},
+                        {"fit_window", {fit_lo_, fit_hi_}},
+                        {"half_width", fits},
+                        {"pairs_used", profiles_->statistics().pairs_used}};
+  spdlog::info("couette: half-width b = {:.3f} +- {:.3f} d (linear velocity, {} < r < {})",
+               fits["linear"]["half_width"].get<double>(), fits["linear"]["uncertainty"].get<double>(), fit_lo_, fit_hi_);
+}
+
+const ScenarioRegistration registration{{
+    "couette",
+    "the thesis's annular Couette cell: pack, carve driven band, gap and frozen layer, shear, measure omega(r)",
+    couette_schema,
+    [](const io::Config& config) { return std::make_unique<CouetteScenario>(config); },
+}};
+
+}  // namespace
+}  // namespace sfrdem::scenarios

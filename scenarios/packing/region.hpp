@@ -1,0 +1,24 @@
+#pragma once
+// The region a packing fills: a box (the silo) or an annular sector about the vertical axis (the
+// Couette cell, a full ring or a wedge), between two heights.
+#include "engine/random.hpp"
+#include "engine/vec3.hpp"
+
+namespace sfrdem::scenarios {
+
+struct FillRegion {
+  enum class Shape { box, annulus };
+  Shape shape = Shape::box;
+  // Box: x and y ranges. Annulus: radii about the z axis and the angular extent 0 <= theta < angle.
+  double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;
+  double r_lo = 0, r_hi = 1, angle = 2.0 * M_PI;
+  double z_lo = 0, z_hi = 1;
+
+  double base_area() const;
+  // A uniform random point whose sphere of radius `margin` stays inside the region in every direction
+  // except upwards (walls, periodic faces and wedge faces are all kept at arm's length).
+  Vec3 random_point(Random& random, double margin) const;
+  bool contains(const Vec3& x) const;
+};
+
+}  // namespace sfrdem::scenarios

@@ -1,0 +1,40 @@
+#pragma once
+// The time loop of a scene: phases of stepping with progress, periodic checkpoints in simulated time,
+// and a clean stop on SIGINT/SIGTERM. A checkpoint holds the engine's exact state and the scene's own
+// (phase, clocks, random generators, accumulators), so a resumed run continues bit for bit.
+#include "engine/simulation.hpp"
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+namespace sfrdem::scenarios {
+
+class SceneRun {
+ public:
+  using SaveState = std::function<void(std::ostream&)>;
+  using LoadState = std::function<void(std::istream&)>;
+
+  SceneRun(Simulation& simulation, std::string output_dir, double checkpoint_every_tau, SaveState save_scene);
+
+  // Steps until `finished()` holds (checked after each step) or the clock reaches t_end, calling
+  // `each_step` after every step. Checkpoints every checkpoint_every_tau of simulated time; when a
+  // stop was requested it checkpoints and throws Interrupted.
+  void advance(const std::string& phase, double t_end, const std::function<void()>& each_step,
+               const std::function<bool()>& finished = {});
+  void checkpoint();
+
+  std::string checkpoint_path() const;
+  static bool has_checkpoint(const std::string& output_dir);
+  // Restores the engine state and then the scene's (in that order) from output_dir's checkpoint.
+  static void restore(const std::string& output_dir, Simulation& simulation, const LoadState& load_scene);
+
+ private:
+  Simulation& simulation_;
+  std::string output_dir_;
+  double checkpoint_every_;
+  SaveState save_scene_;
+  double next_checkpoint_;
+};
+
+}  // namespace sfrdem::scenarios

@@ -1,0 +1,13 @@
+#pragma once
+// Keys shared by the chapter's scenes: the packing (pour, generator or file) and the run's outputs.
+#include "io/schema.hpp"
+
+namespace sfrdem::scenarios {
+
+// packing.*: method (pour | generate | file), pour.* (rate, region heights, interval), settle time,
+// the generator's loose fraction and kinetic-energy threshold, file, save.
+io::Schema packing_schema(double pour_rate, double pour_z, double settle_time);
+// output.*: intervals of dumps, VTK and checkpoints in tau.
+io::Schema output_schema();
+
+}  // namespace sfrdem::scenarios

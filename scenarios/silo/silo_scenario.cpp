@@ -1,0 +1,337 @@
+// The wide quasi-2D draining silo of the thesis (dem.md §4): walls at x = +-W, periodic y, a floor
+// with a slot orifice -a < x < a opened at t = 0; particles that leave are deleted. Measures the
+// downward-velocity profile v_z(x) at several heights by the displacement method (in situ, or from
+// the snapshot files), the mean-square width against height, and the flow rate.
+#include "engine/displacement_profiles.hpp"
+#include "engine/flow_rate_profile.hpp"
+#include "engine/profile_serialization.hpp"
+#include "io/csv_table.hpp"
+#include "io/engine_config.hpp"
+#include "io/snapshot_file.hpp"
+#include "scenarios/chapter_scene.hpp"
+#include "scenarios/scene_schema.hpp"
+#include "sfr/profile_fits.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+namespace sfrdem::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+using io::Range;
+
+io::Schema silo_schema() {
+  io::Schema s = io::engine_schema();
+  s.include(packing_schema(378.0, 130.0, 112.0));
+  s.include(output_schema());
+  s.integer("seed", 1, Range::at_least(0), "random seed of the packing");
+  s.number("geometry.half_width", 75.0, "d", Range::positive(), "side walls at x = -W and x = +W");
+  s.number("geometry.depth", 8.0, "d", Range::positive(), "periodic width in y");
+  s.number("geometry.orifice_half_width", 3.0, "d", Range::positive(), "the orifice is -a < x < a across all y");
+  s.number("geometry.wall_friction", 0.5, "", Range::non_negative(), "friction of the side walls and the floor");
+  s.integer("particles.count", 90000, Range::at_least(1), "number of particles");
+  s.number("particles.diameter", 1.0, "d", Range::positive(), "particle diameter");
+  s.number("particles.density", 6.0 / M_PI, "m/d^3", Range::positive(), "solid density (6/pi: m = 1)");
+  s.number("drain.friction", 0.3, "", Range::non_negative(),
+           "particle friction from the opening of the orifice on (contact.mu is used while filling; dem.md D4)");
+  s.number("drain.duration", 200.0, "tau", Range::positive(), "drainage time after the orifice opens");
+  s.number("drain.delete_below", -1.0, "d", Range::any(), "particles whose centre falls below this height are deleted");
+  s.boolean("drain.reinsert", false,
+            "put every deleted particle back at the top (a separate, labelled study; the thesis does not)");
+  s.number("measure.snapshot_every", 2.0, "tau", Range::positive(), "time between the frames of the displacement method");
+  s.number("measure.window_start", 120.0, "tau", Range::non_negative(), "steady window, from the opening");
+  s.number("measure.window_end", 200.0, "tau", Range::positive(), "end of the steady window, from the opening");
+  s.integer("measure.blocks", 10, Range::at_least(1), "time blocks of the window, for the statistical uncertainty");
+  s.number_list("measure.heights", std::vector<double>{10.0, 30.0}, "d", Range::positive(),
+                "heights of the velocity profiles (slices |z - z0| < d/2)");
+  s.number_list("measure.width_heights", std::vector<double>{5, 10, 15, 20, 25, 30, 35, 40, 45, 50}, "d",
+                Range::positive(), "heights of the mean-square width against height");
+  s.number("measure.bin_width", 1.0, "d", Range::positive(), "bin width in x");
+  s.boolean("measure.write_snapshots", true, "write the frames as binary snapshots in snapshots/");
+  s.text("measure.from", "in_situ", {"in_situ", "snapshots"},
+         "profiles from frames captured in memory or read back from the snapshot files (the same numbers)");
+  return s;
+}
+
+class SiloScenario : public ChapterScene {
+ public:
+  explicit SiloScenario(const io::Config& c) : ChapterScene(c, "silo") {
+    half_width_ = c.number("geometry.half_width");
+    depth_ = c.number("geometry.depth");
+    orifice_ = c.number("geometry.orifice_half_width");
+    if (orifice_ >= half_width_)
+      c.error("geometry.orifice_half_width", "the orifice (half width " + std::to_string(orifice_) +
+                                                 ") must be narrower than the silo (half width " +
+                                                 std::to_string(half_width_) + ")");
+    if (c.number("measure.window_end") <= c.number("measure.window_start"))
+      c.error("measure.window_end", "must be later than measure.window_start");
+    if (c.number("measure.window_end") > c.number("drain.duration") + 1e-9)
+      c.error("measure.window_end", "lies beyond drain.duration");
+    if (c.text("measure.from") == "snapshots" && !c.boolean("measure.write_snapshots"))
+      c.error("measure.from", "snapshots needs measure.write_snapshots");
+    if (c.number("packing.pour.z_hi") <= c.number("packing.pour.z_lo"))
+      c.error("packing.pour.z_hi", "must be above packing.pour.z_lo");
+    std::set<double> h;
+    for (double z : c.numbers("measure.heights")) h.insert(z);
+    for (double z : c.numbers("measure.width_heights")) h.insert(z);
+    heights_.assign(h.begin(), h.end());
+    profiles_ = std::make_unique<SiloVelocityProfiles>(profile_settings(0.0));
+  }
+
+ protected:
+  void build(Simulation& sim) override {
+    const io::ContactInput contact = io::contact_input(config());
+    io::ContactInput wall_contact = contact;
+    wall_contact.coefficients.mu = config().number("geometry.wall_friction");
+    const ContactCoefficients wall = io::engine_coefficients(wall_contact, /*wall=*/true);
+    auto plane = [&](const std::string& name, Vec3 point, Vec3 normal) {
+      Wall w;
+      w.name = name;
+      PlaneWall p;
+      p.point = point;
+      p.normal = normal;
+      w.shape = p;
+      w.coefficients = wall;
+      return w;
+    };
+    sim.add_wall(plane("left wall", Vec3(-half_width_, 0, 0), Vec3::UnitX()));
+    sim.add_wall(plane("right wall", Vec3(half_width_, 0, 0), -Vec3::UnitX()));
+    Wall floor = plane("floor", Vec3::Zero(), Vec3::UnitZ());
+    auto& shape = std::get<PlaneWall>(floor.shape);
+    shape.hole = PlaneWall::Hole::slot;
+    shape.slot_across = Vec3::UnitX();
+    shape.hole_half_width = orifice_;
+    shape.hole_open = false;  // closed while filling; opened at t = 0 of the drain
+    floor_ = sim.walls().size();
+    sim.add_wall(floor);
+    sim.boundaries().set_periodic_box(Vec3(-half_width_, 0, -1e9), Vec3(half_width_, depth_, 1e9), {false, true, false});
+  }
+
+  FillRegion fill_region() const override {
+    FillRegion r;
+    r.shape = FillRegion::Shape::box;
+    r.x_lo = -half_width_;
+    r.x_hi = half_width_;
+    r.y_lo = 0.0;
+    r.y_hi = depth_;
+    r.z_lo = 0.0;
+    return r;
+  }
+  std::uint64_t particle_count() const override { return static_cast<std::uint64_t>(config().integer("particles.count")); }
+  std::pair<Vec3, Vec3> dump_box() const override {
+    return {Vec3(-half_width_, 0, config().number("drain.delete_below") - 1.0),
+            Vec3(half_width_, depth_, std::max(config().number("packing.pour.z_hi"), 10.0))};
+  }
+
+  void run_scene_phases(Simulation& sim, SceneRun& run) override {
+    if (phase() == kFirstScenePhase) {  // opening the orifice
+      t_open_ = sim.time();
+      sim.set_pair_friction(config().number("drain.friction"));
+      profiles_ = std::make_unique<SiloVelocityProfiles>(profile_settings(t_open_));
+      next_frame_ = t_open_;
+      next_flow_record_ = t_open_;
+      set_phase(kDrain);
+      spdlog::info("silo: orifice open at t = {:.2f} tau; draining for {} tau", t_open_, config().number("drain.duration"));
+    }
+    std::get<PlaneWall>(sim.wall(floor_).shape).hole_open = true;
+    if (phase() == kDrain) {
+      if (config().boolean("measure.write_snapshots")) fs::create_directories(fs::path(output_dir()) / "snapshots");
+      const double every = config().number("measure.snapshot_every");
+      const double below = config().number("drain.delete_below");
+      const bool reinsert = config().boolean("drain.reinsert");
+      const auto check_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(0.01 / sim.dt()));
+      run.advance("drain", t_open_ + config().number("drain.duration"), [&] {
+        if (sim.step_count() % check_every == 0) delete_fallen(sim, below, reinsert);
+        if (sim.time() >= next_frame_ - 0.5 * sim.dt()) {
+          if (config().boolean("measure.write_snapshots"))
+            io::write_snapshot((fs::path(output_dir()) / "snapshots" / fmt::format("snapshot.{:09d}.bin", sim.step_count())).string(),
+                               io::snapshot_of(sim, false));
+          if (config().text("measure.from") == "in_situ") profiles_->add_frame(capture_positions(sim));
+          next_frame_ += every;
+        }
+        if (sim.time() >= next_flow_record_ - 0.5 * sim.dt()) {
+          flow_.record(sim.time() - t_open_, sim.removed_count());
+          next_flow_record_ += 0.5;
+        }
+        after_step(sim);
+      });
+      set_phase(kDone);
+    }
+  }
+
+  void save_scene_state(std::ostream& out) const override {
+    binary::put_f64(out, t_open_);
+    binary::put_f64(out, next_frame_);
+    binary::put_f64(out, next_flow_record_);
+    binary::put_u64(out, reinserted_);
+    binary::put_u64(out, reinsert_random_.state());
+    profiles_->save(out);
+    flow_.save(out);
+  }
+  void load_scene_state(std::istream& in) override {
+    binary::Reader r(in, "checkpoint (silo)");
+    t_open_ = r.f64();
+    next_frame_ = r.f64();
+    next_flow_record_ = r.f64();
+    reinserted_ = r.u64();
+    reinsert_random_.set_state(r.u64());
+    profiles_ = std::make_unique<SiloVelocityProfiles>(profile_settings(t_open_));
+    profiles_->load(in);
+    flow_.load(in);
+  }
+
+  void write_results(const Simulation& sim, const std::string& dir, nlohmann::json& results) override;
+
+ private:
+  static constexpr int kDrain = kFirstScenePhase + 1, kDone = kFirstScenePhase + 2;
+
+  SiloProfileSettings profile_settings(double t_open) const {
+    SiloProfileSettings s;
+    s.window = {t_open + config().number("measure.window_start"), t_open + config().number("measure.window_end"),
+                static_cast<int>(config().integer("measure.blocks"))};
+    s.heights = heights_;
+    s.x_lo = -half_width_;
+    s.x_hi = half_width_;
+    s.bin_width = config().number("measure.bin_width");
+    return s;
+  }
+
+  void delete_fallen(Simulation& sim, double below, bool reinsert) {
+    const auto& p = sim.particles();
+    std::uint64_t fallen = 0;
+    sim.remove_where([&](std::size_t i) {
+      const bool out = p.group[i] == Group::mobile && p.x[i].z() < below;
+      fallen += out;
+      return out;
+    });
+    if (!reinsert || fallen == 0) return;
+    // Back on top of the bed, at rest, in a slab above the highest particle.
+    double top = 0.0;
+    for (const Vec3& x : p.x) top = std::max(top, x.z());
+    FillRegion slab = fill_region();
+    slab.z_lo = top + 1.0;
+    slab.z_hi = top + 3.0;
+    const double d = config().number("particles.diameter");
+    for (std::uint64_t k = 0; k < fallen; ++k) {
+      ParticleState q;
+      q.x = slab.random_point(reinsert_random_, 0.5 * d);
+      q.radius = 0.5 * d;
+      q.mass = config().number("particles.density") * M_PI / 6.0 * d * d * d;
+      sim.insert(q);
+      ++reinserted_;
+    }
+  }
+
+  double half_width_, depth_, orifice_;
+  std::vector<double> heights_;
+  std::size_t floor_ = 0;
+  double t_open_ = 0.0, next_frame_ = 0.0, next_flow_record_ = 0.0;
+  std::uint64_t reinserted_ = 0;
+  Random reinsert_random_{12345};
+  std::unique_ptr<SiloVelocityProfiles> profiles_;
+  FlowRateSeries flow_;
+};
+
+// The mean-square width about the orifice's centre; NaN where the slice saw no downward flow (a
+// window too short, or a height above the bed).
+sfr::MeanSquareWidth width_of(const sfr::Profile& v, sfr::FitWindow across) {
+  try {
+    return sfr::mean_square_width(v, across, 0.0);
+  } catch (const std::exception&) {
+    sfr::MeanSquareWidth none;
+    none.width2 = NAN;
+    return none;
+  }
+}
+
+void SiloScenario::write_results(const Simulation&, const std::string& dir, nlohmann::json& results) {
+  if (config().text("measure.from") == "snapshots") {
+    // The same accumulator, fed from the files: frames in time order.
+    profiles_ = std::make_unique<SiloVelocityProfiles>(profile_settings(t_open_));
+    std::vector<std::string> files;
+    for (const auto& entry : fs::directory_iterator(fs::path(dir) / "snapshots"))
+      if (entry.path().extension() == ".bin") files.push_back(entry.path().string());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) profiles_->add_frame(io::read_snapshot(f).positions);
+  }
+  io::CsvTable profile_table({"z", "x", "v_down", "uncertainty", "samples"});
+  io::CsvTable width_table({"z", "width2", "width2_uncertainty", "flux"});
+  std::vector<double> zs, w2s;
+  const auto width_heights = config().numbers("measure.width_heights");
+  const auto shown = config().numbers("measure.heights");
+  const sfr::FitWindow across{-half_width_, half_width_};
+  std::vector<std::vector<double>> block_w2;  // [height][block]
+  nlohmann::json heights = nlohmann::json::array();
+  for (std::size_t h = 0; h < heights_.size(); ++h) {
+    const double z = heights_[h];
+    const sfr::Profile v = profiles_->velocity_profile(h);
+    if (std::find(shown.begin(), shown.end(), z) != shown.end())
+      for (std::size_t k = 0; k < v.size(); ++k)
+        profile_table.add_row({z, v.position[k], v.value[k], v.uncertainty.empty() ? NAN : v.uncertainty[k], v.samples[k]});
+    if (std::find(width_heights.begin(), width_heights.end(), z) == width_heights.end()) continue;
+    const auto w = width_of(v, across);
+    std::vector<double> per_block;
+    for (const auto& b : profiles_->block_velocity_profiles(h)) per_block.push_back(width_of(b, across).width2);
+    const BlockEstimate e = estimate_from_blocks(per_block);
+    width_table.add_row({z, w.width2, e.standard_error, w.total});
+    if (std::isfinite(w.width2)) {
+      zs.push_back(z);
+      w2s.push_back(w.width2);
+      block_w2.push_back(per_block);
+    }
+    heights.push_back({{"z", z}, {"width2", w.width2}, {"width2_uncertainty", e.standard_error}});
+  }
+  profile_table.write((fs::path(dir) / "profiles.csv").string());
+  width_table.write((fs::path(dir) / "width.csv").string());
+  io::CsvTable flow_table({"time_since_opening", "removed"});
+  for (const auto& r : flow_.records()) flow_table.add_row({r.time, static_cast<double>(r.removed)});
+  flow_table.write((fs::path(dir) / "flow_rate.csv").string());
+
+  nlohmann::json out;
+  out["orifice_opened_at"] = t_open_;
+  const double w0 = config().number("measure.window_start"), w1 = config().number("measure.window_end");
+  FlowRate rate;
+  rate.rate = rate.standard_error = NAN;
+  try {
+    rate = flow_.rate(w0, w1, static_cast<int>(config().integer("measure.blocks")));
+  } catch (const std::exception& e) {
+    spdlog::warn("silo: no flow rate: {}", e.what());
+  }
+  out["flow_rate"] = {{"rate", rate.rate}, {"uncertainty", rate.standard_error}, {"window", {w0, w1}}};
+  if (zs.size() >= 2) {
+    const sfr::LineFit fit = sfr::fit_line(zs, w2s);
+    std::vector<double> slopes, intercepts;
+    const std::size_t blocks = block_w2.empty() ? 0 : block_w2.front().size();
+    for (std::size_t b = 0; b < blocks; ++b) {
+      std::vector<double> y;
+      for (const auto& per : block_w2) y.push_back(per[b]);
+      const sfr::LineFit f = sfr::fit_line(zs, y);
+      slopes.push_back(f.slope);
+      intercepts.push_back(f.intercept);
+    }
+    out["width2_slope"] = fit.slope;
+    out["width2_intercept"] = fit.intercept;
+    out["width2_slope_uncertainty"] = estimate_from_blocks(slopes).standard_error;
+    out["width2_intercept_uncertainty"] = estimate_from_blocks(intercepts).standard_error;
+  }
+  out["heights"] = heights;
+  out["pairs_used"] = profiles_->statistics().pairs_used;
+  out["reinserted"] = reinserted_;
+  results["silo"] = out;
+  spdlog::info("silo: flow rate {:.1f} +- {:.1f} /tau in the window; W^2 slope {:.3f} d", rate.rate, rate.standard_error,
+               out.value("width2_slope", NAN));
+}
+
+const ScenarioRegistration registration{{
+    "silo",
+    "the thesis's wide quasi-2D draining silo: pour or generate a packing, open a slot orifice, measure v_z(x) and W^2(z)",
+    silo_schema,
+    [](const io::Config& config) { return std::make_unique<SiloScenario>(config); },
+}};
+
+}  // namespace
+}  // namespace sfrdem::scenarios
