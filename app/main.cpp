@@ -2,6 +2,7 @@
 #include "app/command.hpp"
 #include "engine/health_check.hpp"
 #include "io/config_error.hpp"
+#include "scenarios/run/interrupt.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -33,6 +34,9 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "sfrdem: error: " << e.what() << "\n";
     return 2;
+  } catch (const sfrdem::scenarios::Interrupted& e) {
+    std::cerr << "sfrdem: " << e.what() << "; a checkpoint was written\n";
+    return 130;
   } catch (const sfrdem::PhysicsFailure& e) {
     std::cerr << "sfrdem: " << e.what() << "\n";
     return 3;

@@ -1,5 +1,7 @@
 // sfrdem run FILE.json [--out DIR] [--threads N] [--force]
 #include "app/command.hpp"
+#include "scenarios/run/interrupt.hpp"
+#include "scenarios/run/scene_run.hpp"
 #include "scenarios/scenario.hpp"
 
 #include <spdlog/spdlog.h>
@@ -13,6 +15,7 @@ namespace {
 struct RunArguments {
   std::string file;
   std::string out;
+  std::string resume;
   int threads = 1;
   bool force = false;
 };
@@ -21,19 +24,45 @@ void run_scene(const RunArguments& a) {
   namespace fs = std::filesystem;
   // Every input problem is found before anything is written.
   scenarios::LoadedScene scene = scenarios::load_scene_file(a.file);
-  const std::string out = a.out.empty() ? (fs::path("results") / fs::path(a.file).stem()).string() : a.out;
-  io::prepare_results_folder(out, io::FolderMode::fresh, a.force);
+  const bool resume = !a.resume.empty();
+  const std::string out =
+      resume ? a.resume : (a.out.empty() ? (fs::path("results") / fs::path(a.file).stem()).string() : a.out);
+  if (resume) {
+    io::prepare_results_folder(out, io::FolderMode::resume, false);
+    const auto previous = io::Manifest::read(out);
+    if (previous.value("status", "") == "finished")
+      throw io::ConfigError(out, "", "holds a finished run: nothing to resume");
+    if (previous.value("inputs", nlohmann::json()) != scene.config.json())
+      throw io::ConfigError(a.file, "", "its inputs differ from those of the run in " + out + ": cannot resume it");
+    if (!scenarios::SceneRun::has_checkpoint(out))
+      throw io::ConfigError(out, "", "has no checkpoint.bin to resume from");
+  } else {
+    io::prepare_results_folder(out, io::FolderMode::fresh, a.force);
+  }
   scenarios::RunOptions options;
   options.output_dir = out;
   options.threads = a.threads;
+  options.resume = resume;
   options.build = {SFRDEM_VERSION, SFRDEM_GIT_REVISION};
   options.input_file = a.file;
   io::Manifest manifest(out, options.build, a.file, scene.config.json());
+  if (resume) {
+    // Keep the first start; list every resumption (its time is this manifest's start).
+    const auto previous = io::Manifest::read(out);
+    nlohmann::json resumed = previous.value("resumed", nlohmann::json::array());
+    resumed.push_back(manifest.data()["started"]);
+    manifest.data()["resumed"] = resumed;
+    manifest.data()["started"] = previous.value("started", "");
+  }
   manifest.data()["threads"] = a.threads;
   manifest.write();
-  spdlog::info("{} '{}' -> {}", scene.type->name, a.file, out);
+  spdlog::info("{} '{}' -> {}{}", scene.type->name, a.file, out, resume ? " (resuming)" : "");
   try {
     scene.scenario->run(options, manifest);
+  } catch (const scenarios::Interrupted& e) {
+    manifest.set_status("interrupted: " + std::string(e.what()) + "; continue with --resume " + out);
+    manifest.write();
+    throw;
   } catch (const std::exception& e) {
     manifest.set_status(std::string("failed: ") + e.what());
     manifest.write();
@@ -52,6 +81,9 @@ const CommandRegistration registration{"run", [](CLI::App& program) {
   run->add_option("--threads", args->threads, "worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 1024));
   run->add_flag("--force", args->force, "overwrite a results folder that holds earlier results");
+  run->add_option("--resume", args->resume, "continue the interrupted run in this results folder from its checkpoint")
+      ->excludes("--out")
+      ->excludes("--force");
   run->callback([args] { run_scene(*args); });
 }};
 
