@@ -79,6 +79,12 @@ void Simulation::set_group(std::size_t slot, Group g) {
     particles_.v[slot].setZero();
     particles_.omega[slot].setZero();
   }
+  // A driven particle moves from where and when it joined the group (before initialise(), from
+  // where it starts at t = 0, which initialise() records).
+  if (slot < driven_origin_.size()) {
+    driven_origin_[slot] = particles_.x[slot];
+    driven_start_[slot] = time_;
+  }
   rebuild_needed_ = true;  // the excluded pairs change
 }
 
@@ -113,7 +119,9 @@ double Simulation::kinetic_energy() const {
 std::size_t Simulation::bytes_per_particle() const {
   const std::size_t n = std::max<std::size_t>(particles_.size(), 1);
   const std::size_t bytes = ParticleStore::bytes_per_particle() * particles_.size() + list_.bytes() +
-                            wall_shear_.capacity() * sizeof(Vec3) + x_at_build_.capacity() * sizeof(Vec3);
+                            wall_shear_.capacity() * sizeof(Vec3) + x_at_build_.capacity() * sizeof(Vec3) +
+                            wall_touching_.capacity() * sizeof(std::uint32_t) +
+                            driven_origin_.capacity() * sizeof(Vec3) + driven_start_.capacity() * sizeof(double);
   return bytes / n;
 }
 
@@ -123,6 +131,8 @@ void Simulation::initialise() {
   next_id_ = std::max(next_id_, particles_.max_id() + 1);
   wall_shear_.assign(particles_.size() * wall_slots_, Vec3::Zero());
   wall_touching_.assign(particles_.size(), 0u);
+  driven_origin_ = particles_.x;
+  driven_start_.assign(particles_.size(), 0.0);
   x_at_build_ = particles_.x;
   list_ = NeighborList{};
   list_.offset.assign(particles_.size() + 1, 0);
@@ -180,9 +190,7 @@ void Simulation::initial_integrate() {
   const double dtf = 0.5 * dt;
   const bool verlet = settings_.integrator == Integrator::velocity_verlet;
   const double dtfrotate = dtf / kSphereInertiaFactor;
-  // The driven group turns by omega * dt per step about its axis.
   const Vec3 axis = driven_.axis.normalized();
-  const Mat3 turn = Eigen::AngleAxisd(driven_.angular_velocity * dt, axis).toRotationMatrix();
   const Vec3 spin = driven_.angular_velocity * axis;
   double* __restrict x = reinterpret_cast<double*>(particles_.x.data());
   double* __restrict v = reinterpret_cast<double*>(particles_.v.data());
@@ -198,6 +206,8 @@ void Simulation::initial_integrate() {
   parallel_->for_each(layout_.count, [&](std::size_t b) {
     const std::uint32_t begin = layout_.begin(static_cast<int>(b)), end = layout_.end(static_cast<int>(b));
     double max_disp = 0.0;
+    double turned_for = NAN;
+    Mat3 turn = Mat3::Identity();
     for (std::uint32_t i = begin; i < end; ++i) {
       const std::size_t k = 3 * static_cast<std::size_t>(i);
       if (group[i] == Group::mobile) {
@@ -211,8 +221,15 @@ void Simulation::initial_integrate() {
         }
         for (int a = 0; a < 3; ++a) x[k + a] += dt * v[k + a];
       } else if (group[i] == Group::driven) {
-        const Vec3 arm = turn * (Vec3(x[k], x[k + 1], x[k + 2]) - driven_.centre);
-        const Vec3 xn = driven_.centre + arm + dt * driven_.velocity;
+        // From the particle's own start, by the whole angle turned since (as LAMMPS fix move does):
+        // stepping the rotation would let rounding shrink the radius step after step.
+        const double elapsed = time_ + dt - driven_start_[i];
+        if (elapsed != turned_for) {  // particles that joined together share one rotation
+          turned_for = elapsed;
+          turn = Eigen::AngleAxisd(driven_.angular_velocity * elapsed, axis).toRotationMatrix();
+        }
+        const Vec3 arm = turn * (driven_origin_[i] - driven_.centre);
+        const Vec3 xn = driven_.centre + arm + elapsed * driven_.velocity;
         const Vec3 vn = spin.cross(arm) + driven_.velocity;
         for (int a = 0; a < 3; ++a) {
           x[k + a] = xn[a];

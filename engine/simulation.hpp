@@ -20,8 +20,9 @@
 
 namespace sfrdem {
 
-// How the driven group moves: rigid rotation about an axis through `centre` plus a translation.
-// Its particles' spins are set to the angular velocity, as LAMMPS fix move rotate does.
+// How the driven group moves: rigid rotation about an axis through `centre` plus a translation,
+// counted from the moment each particle joined the group. Its particles' spins are set to the angular
+// velocity, as LAMMPS fix move rotate does. In a wedge, the axis must be the wedge's.
 struct DrivenMotion {
   Vec3 centre = Vec3::Zero();
   Vec3 axis = Vec3::UnitZ();
@@ -145,6 +146,8 @@ class Simulation {
   int wall_slots_ = 0;
   std::vector<Vec3> wall_shear_;  // particle-major: wall_slots_ entries per particle
   std::vector<std::uint32_t> wall_touching_;  // per particle, bit s: wall history slot s is in use
+  std::vector<Vec3> driven_origin_;  // per particle: position when it joined the driven group
+  std::vector<double> driven_start_; // and the time it joined
   DrivenMotion driven_;
   std::unique_ptr<Parallel> parallel_;  // behind a pointer so that a Simulation can be moved
   BlockLayout layout_;

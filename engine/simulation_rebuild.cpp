@@ -35,6 +35,8 @@ void Simulation::rebuild() {
     p.add(q);
     wall_shear_.resize(wall_shear_.size() + wall_slots_, Vec3::Zero());
     wall_touching_.push_back(0u);
+    driven_origin_.push_back(q.x);
+    driven_start_.push_back(time_);
     x_at_build_.push_back(q.x);
   }
   pending_insertions_.clear();
@@ -47,6 +49,7 @@ void Simulation::rebuild() {
     for (std::size_t i = 0; i < n_all; ++i) {
       const int code = boundaries_.remap(p.x[i], p.v[i], p.omega[i]);
       remap[i] = static_cast<std::uint8_t>(code);
+      if (code) driven_origin_[i] = boundaries_.transform(code).apply(driven_origin_[i]);
       if (code && boundaries_.transform(code).rotates) {
         const ImageTransform& t = boundaries_.transform(code);
         for (int s = 0; s < wall_slots_; ++s) {
@@ -117,6 +120,8 @@ void Simulation::rebuild() {
   std::vector<Vec3> shear_sorted(order.size() * wall_slots_);
   std::vector<std::uint8_t> remap_sorted(order.size());
   std::vector<std::uint32_t> touching_sorted(order.size());
+  std::vector<Vec3> origin_sorted(order.size());
+  std::vector<double> start_sorted(order.size());
   parallel_->for_each(ParticleStore::kArrays + 1, [&](std::size_t k) {
     if (k < ParticleStore::kArrays) {
       p.gather_array(static_cast<int>(k), order);
@@ -127,10 +132,14 @@ void Simulation::rebuild() {
                   shear_sorted.begin() + static_cast<std::ptrdiff_t>(n * wall_slots_));
       remap_sorted[n] = remap[order[n]];
       touching_sorted[n] = wall_touching_[order[n]];
+      origin_sorted[n] = driven_origin_[order[n]];
+      start_sorted[n] = driven_start_[order[n]];
     }
   });
   wall_shear_.swap(shear_sorted);
   wall_touching_.swap(touching_sorted);
+  driven_origin_.swap(origin_sorted);
+  driven_start_.swap(start_sorted);
   // Map new slots to the slots the old neighbour lists use.
   std::vector<std::uint32_t> new_to_old(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) new_to_old[k] = order[k] < old_listed ? order[k] : kNoOldSlot;

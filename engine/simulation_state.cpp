@@ -12,7 +12,7 @@ namespace sfrdem {
 
 namespace {
 constexpr char kMagic[8] = {'S', 'F', 'R', 'D', 'E', 'M', 'S', 'T'};
-constexpr std::uint32_t kFormatVersion = 3;
+constexpr std::uint32_t kFormatVersion = 4;
 
 template <class T>
 void put(std::ostream& out, const T& value) {
@@ -86,6 +86,8 @@ void Simulation::save_state(std::ostream& out) const {
   put_vector(out, p.torque);
   put_vector(out, wall_shear_);
   put_vector(out, wall_touching_);
+  put_vector(out, driven_origin_);
+  put_vector(out, driven_start_);
   put_vector(out, x_at_build_);
   put_vector(out, list_.offset);
   put_vector(out, list_.image_begin);
@@ -137,6 +139,8 @@ void Simulation::load_state(std::istream& in) {
   get_vector(in, p.torque);
   get_vector(in, wall_shear_);
   get_vector(in, wall_touching_);
+  get_vector(in, driven_origin_);
+  get_vector(in, driven_start_);
   get_vector(in, x_at_build_);
   get_vector(in, list_.offset);
   get_vector(in, list_.image_begin);
@@ -160,7 +164,7 @@ void Simulation::load_state(std::istream& in) {
   const auto steps_seen = get<std::uint64_t>(in);
   monitor_.restore(std::deque<HealthMonitor::Sample>(window.begin(), window.end()), steps_seen);
   const std::size_t n = p.id.size();
-  if (p.x.size() != n || list_.offset.size() != n + 1 || wall_shear_.size() != n * wall_slots_ || wall_touching_.size() != n ||
+  if (p.x.size() != n || list_.offset.size() != n + 1 || wall_shear_.size() != n * wall_slots_ || wall_touching_.size() != n || driven_origin_.size() != n || driven_start_.size() != n ||
       layout_.start.size() != static_cast<std::size_t>(layout_.count) + 1 || layout_.start.back() != n)
     throw std::runtime_error("state file is inconsistent");
   tallies_.assign(layout_.count, BlockTally{});

@@ -218,7 +218,7 @@ LammpsParticles read_lammps_dump(const std::string& path) {
 }
 
 void write_lammps_dump(std::ostream& out, const DumpFrame& frame, const ParticleStore& p) {
-  out.precision(10);
+  out.precision(17);  // exact: a packing saved as a dump must start later runs from the very same state
   out << "ITEM: TIMESTEP\n" << frame.timestep << "\nITEM: NUMBER OF ATOMS\n" << p.size() << "\nITEM: BOX BOUNDS";
   for (int a = 0; a < 3; ++a) out << (frame.periodic[a] ? " pp" : " ff");
   out << "\n";

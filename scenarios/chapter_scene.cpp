@@ -44,7 +44,8 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
       output_dir_, ParticleOutputSettings{config_.number("output.dump_every"), config_.number("output.vtk_every"), 0.0, 0.0},
       box_lo, box_hi);
   InterruptGuard guard;
-  SceneRun run(sim, output_dir_, config_.number("output.checkpoint_every"), [this](std::ostream& out) { save_state(out); });
+  SceneRun run(sim, output_dir_, config_.number("output.checkpoint_every"), [this](std::ostream& out) { save_state(out); },
+               options.stop_at);
   if (options.resume) {
     SceneRun::restore(output_dir_, sim, [this](std::istream& in) { load_state(in); });
     spdlog::info("{}: resumed at t = {:.3f} tau (phase {})", name_, sim.time(), phase_);

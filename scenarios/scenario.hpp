@@ -6,6 +6,7 @@
 #include "io/results_folder.hpp"
 #include "io/schema.hpp"
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
@@ -17,6 +18,8 @@ struct RunOptions {
   std::string output_dir;
   int threads = 1;
   bool resume = false;
+  // Stop at this simulated time with a checkpoint, as if interrupted (to split a long run).
+  double stop_at = INFINITY;
   io::BuildInfo build;
   std::string input_file;
 };

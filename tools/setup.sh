@@ -2,7 +2,8 @@
 # Sets up sfrdem on a fresh Debian 12 machine and runs the small default scene:
 #   1. installs every package the build, tests, benchmarks and plots need (apt; needs root or sudo);
 #   2. configures a Release build into build/ and builds it;
-#   3. runs examples/box-small.json (unless --no-run) and prints where its results are.
+#   3. runs examples/couette-small.json (a 30 degree wedge of a small shear cell, about a minute on
+#      2 cores; unless --no-run) and prints where its results are.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -38,5 +39,5 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$jobs"
 
 if [ "$run_scene" -eq 1 ]; then
-  ./build/sfrdem run examples/box-small.json --out results/box-small --force
+  ./build/sfrdem run examples/couette-small.json --out results/couette-small --force --threads "$jobs"
 fi

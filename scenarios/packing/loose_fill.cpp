@@ -16,6 +16,7 @@ std::vector<ParticleState> loose_fill(const LooseFillSettings& s) {
   FillRegion region = s.region;
   region.z_hi = region.z_lo + static_cast<double>(s.count) * volume_each / (s.packing_fraction * region.base_area()) + d;
   SpherePlacer placer(d);
+  if (region.periodic_y) placer.set_periodic_y(region.y_lo, region.y_hi - region.y_lo);
   Random random(s.seed);
   std::vector<ParticleState> out;
   out.reserve(s.count);

@@ -29,6 +29,8 @@ void Pourer::insert_due(Simulation& simulation) {
   // Everything already near the insertion region must be avoided.
   const double d = settings_.diameter;
   SpherePlacer placer(d);
+  if (settings_.region.periodic_y)
+    placer.set_periodic_y(settings_.region.y_lo, settings_.region.y_hi - settings_.region.y_lo);
   const auto& p = simulation.particles();
   FillRegion near = settings_.region;
   near.z_lo -= d;

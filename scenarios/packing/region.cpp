@@ -11,8 +11,11 @@ double FillRegion::base_area() const {
 
 Vec3 FillRegion::random_point(Random& random, double margin) const {
   const double z = random.uniform(z_lo + margin, z_hi - margin);
-  if (shape == Shape::box)
-    return Vec3(random.uniform(x_lo + margin, x_hi - margin), random.uniform(y_lo + margin, y_hi - margin), z);
+  if (shape == Shape::box) {
+    const double y_margin = periodic_y ? 0.0 : margin;
+    const double y = random.uniform(y_lo + y_margin, y_hi - y_margin);
+    return Vec3(random.uniform(x_lo + margin, x_hi - margin), y, z);
+  }
   // Uniform in area: r^2 uniform. A full ring needs no angular margin.
   while (true) {
     const double r = std::sqrt(random.uniform((r_lo + margin) * (r_lo + margin), (r_hi - margin) * (r_hi - margin)));

@@ -13,10 +13,11 @@ struct FillRegion {
   double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;
   double r_lo = 0, r_hi = 1, angle = 2.0 * M_PI;
   double z_lo = 0, z_hi = 1;
+  bool periodic_y = false;  // box: y wraps (points need no margin from the y faces)
 
   double base_area() const;
-  // A uniform random point whose sphere of radius `margin` stays inside the region in every direction
-  // except upwards (walls, periodic faces and wedge faces are all kept at arm's length).
+  // A uniform random point whose sphere of radius `margin` stays inside the region (walls and wedge
+  // faces are kept at arm's length; a periodic y wraps instead).
   Vec3 random_point(Random& random, double margin) const;
   bool contains(const Vec3& x) const;
 };

@@ -15,6 +15,16 @@ void SpherePlacer::add(const Vec3& x) {
 }
 
 bool SpherePlacer::free_at(const Vec3& x) const {
+  if (!free_of_images_at(x)) return false;
+  if (y_length_ > 0.0) {
+    // Neighbours across the periodic faces are seen at y -+ L.
+    if (x.y() - y_lo_ < diameter_ && !free_of_images_at(x + Vec3(0, y_length_, 0))) return false;
+    if (y_lo_ + y_length_ - x.y() < diameter_ && !free_of_images_at(x - Vec3(0, y_length_, 0))) return false;
+  }
+  return true;
+}
+
+bool SpherePlacer::free_of_images_at(const Vec3& x) const {
   const Key k = key(x);
   const double d2 = diameter_ * diameter_;
   for (long long dz = -1; dz <= 1; ++dz)

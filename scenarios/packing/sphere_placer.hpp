@@ -11,6 +11,11 @@ namespace sfrdem::scenarios {
 class SpherePlacer {
  public:
   explicit SpherePlacer(double diameter) : diameter_(diameter) {}
+  // y wraps with this period (0: it does not).
+  void set_periodic_y(double lo, double length) {
+    y_lo_ = lo;
+    y_length_ = length;
+  }
   void add(const Vec3& x);
   bool free_at(const Vec3& x) const;  // no sphere within one diameter
   std::size_t size() const { return count_; }
@@ -26,7 +31,9 @@ class SpherePlacer {
     }
   };
   Key key(const Vec3& x) const;
+  bool free_of_images_at(const Vec3& x) const;
   double diameter_;
+  double y_lo_ = 0.0, y_length_ = 0.0;
   std::unordered_map<Key, std::vector<Vec3>, KeyHash> cells_;
   std::size_t count_ = 0;
 };

@@ -11,6 +11,7 @@ extern "C" void on_signal(int) { flag = 1; }
 }  // namespace
 
 InterruptGuard::InterruptGuard() {
+  flag = 0;  // a new run starts without a pending stop
   previous_int_ = std::signal(SIGINT, on_signal);
   previous_term_ = std::signal(SIGTERM, on_signal);
 }

@@ -16,11 +16,13 @@ namespace {
 constexpr char kMagic[8] = {'S', 'F', 'R', 'D', 'E', 'M', 'C', 'K'};
 }
 
-SceneRun::SceneRun(Simulation& simulation, std::string output_dir, double checkpoint_every_tau, SaveState save_scene)
+SceneRun::SceneRun(Simulation& simulation, std::string output_dir, double checkpoint_every_tau, SaveState save_scene,
+                   double stop_at)
     : simulation_(simulation),
       output_dir_(std::move(output_dir)),
       checkpoint_every_(checkpoint_every_tau),
-      save_scene_(std::move(save_scene)) {
+      save_scene_(std::move(save_scene)),
+      stop_at_(stop_at) {
   next_checkpoint_ = checkpoint_every_ > 0 ? (std::floor(simulation_.time() / checkpoint_every_) + 1) * checkpoint_every_
                                            : INFINITY;
 }
@@ -67,7 +69,7 @@ void SceneRun::advance(const std::string& phase, double t_end, const std::functi
     simulation_.step();
     if (each_step) each_step();
     progress.update(simulation_.time() - t_start, simulation_.statistics().particle_steps);
-    if (InterruptGuard::requested()) {
+    if (InterruptGuard::requested() || simulation_.time() >= stop_at_ - eps) {
       checkpoint();
       spdlog::warn("{}: interrupted at t = {:.3f} tau; checkpoint written, continue with --resume {}", phase,
                    simulation_.time(), output_dir_);

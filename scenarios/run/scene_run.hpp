@@ -15,11 +15,12 @@ class SceneRun {
   using SaveState = std::function<void(std::ostream&)>;
   using LoadState = std::function<void(std::istream&)>;
 
-  SceneRun(Simulation& simulation, std::string output_dir, double checkpoint_every_tau, SaveState save_scene);
+  SceneRun(Simulation& simulation, std::string output_dir, double checkpoint_every_tau, SaveState save_scene,
+           double stop_at = INFINITY);
 
   // Steps until `finished()` holds (checked after each step) or the clock reaches t_end, calling
   // `each_step` after every step. Checkpoints every checkpoint_every_tau of simulated time; when a
-  // stop was requested it checkpoints and throws Interrupted.
+  // stop was requested (a signal, or the clock reaching stop_at) it checkpoints and throws Interrupted.
   void advance(const std::string& phase, double t_end, const std::function<void()>& each_step,
                const std::function<bool()>& finished = {});
   void checkpoint();
@@ -35,6 +36,7 @@ class SceneRun {
   double checkpoint_every_;
   SaveState save_scene_;
   double next_checkpoint_;
+  double stop_at_;
 };
 
 }  // namespace sfrdem::scenarios

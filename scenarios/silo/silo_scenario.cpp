@@ -118,6 +118,7 @@ class SiloScenario : public ChapterScene {
     r.x_hi = half_width_;
     r.y_lo = 0.0;
     r.y_hi = depth_;
+    r.periodic_y = true;
     r.z_lo = 0.0;
     return r;
   }

@@ -1,0 +1,108 @@
+// The registry, the schema listing and the command line's handling of bad input.
+#include "scene_runner.hpp"
+
+#include "io/config_error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace sfrdem::testing {
+namespace {
+
+TEST(Registry, ListsTheChapterScenesWithDescriptions) {
+  std::vector<std::string> names;
+  for (const auto* t : scenarios::ScenarioRegistry::all()) {
+    names.push_back(t->name);
+    EXPECT_FALSE(t->description.empty()) << t->name;
+  }
+  for (const char* expected : {"box", "couette", "silo"})
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+}
+
+TEST(Registry, EverySchemaKeyHasDocumentationAndADefaultOrIsRequired) {
+  for (const auto* t : scenarios::ScenarioRegistry::all()) {
+    const io::Schema schema = t->schema();
+    ASSERT_FALSE(schema.keys().empty()) << t->name;
+    for (const auto& key : schema.keys()) {
+      EXPECT_FALSE(key.doc.empty()) << t->name << ": " << key.path;
+      EXPECT_TRUE(key.required || key.nullable || !key.default_value.is_null()) << t->name << ": " << key.path;
+    }
+    // The listing shows every key with its default and its documentation.
+    const std::string listing = schema.describe();
+    for (const auto& key : schema.keys()) EXPECT_NE(listing.find(key.path), std::string::npos) << key.path;
+  }
+}
+
+// One bad input: it must be refused with the file, the JSON path and a reason.
+void expect_refused(nlohmann::json scene, const std::string& path, const std::string& reason_part) {
+  try {
+    scenarios::load_scene(scene, "bad.json");
+    FAIL() << "accepted: " << scene.dump();
+  } catch (const io::ConfigError& e) {
+    EXPECT_EQ(e.file(), "bad.json");
+    EXPECT_EQ(e.path(), path) << e.what();
+    EXPECT_NE(e.reason().find(reason_part), std::string::npos) << e.what();
+  }
+}
+
+TEST(BadInput, UnknownScenarioNamesTheKnownOnes) {
+  expect_refused({{"scenario", "hopper"}}, "scenario", "known: box, couette, silo");
+}
+TEST(BadInput, UnknownKey) { expect_refused({{"scenario", "silo"}, {"geometry", {{"widht", 3}}}}, "geometry.widht", "unknown key"); }
+TEST(BadInput, WrongType) { expect_refused({{"scenario", "silo"}, {"particles", {{"count", "many"}}}}, "particles.count", "integer"); }
+TEST(BadInput, OutOfRange) { expect_refused({{"scenario", "silo"}, {"contact", {{"mu", -0.1}}}}, "contact.mu", "out of range"); }
+TEST(BadInput, UnknownChoice) {
+  expect_refused({{"scenario", "couette"}, {"contact", {{"law", "hertzian"}}}}, "contact.law", "allowed: hertz, hooke");
+}
+TEST(BadInput, OrificeWiderThanTheSilo) {
+  expect_refused({{"scenario", "silo"}, {"geometry", {{"half_width", 5}, {"orifice_half_width", 6}}}},
+                 "geometry.orifice_half_width", "narrower than the silo");
+}
+TEST(BadInput, InnerRadiusNotInsideOuter) {
+  expect_refused({{"scenario", "couette"}, {"geometry", {{"inner_radius", 60}, {"outer_radius", 60}}}},
+                 "geometry.inner_radius", "smaller than r_out");
+}
+TEST(BadInput, WedgeAngleOutsideTheCircle) {
+  expect_refused({{"scenario", "couette"}, {"geometry", {{"wedge_angle", 0}}}}, "geometry.wedge_angle", "out of range");
+  expect_refused({{"scenario", "couette"}, {"geometry", {{"wedge_angle", 400}}}}, "geometry.wedge_angle", "out of range");
+}
+
+#ifdef SFRDEM_BINARY
+int run_binary(const std::string& arguments) {
+  const int status = std::system((std::string(SFRDEM_BINARY) + " " + arguments + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(CommandLine, BadInputExitsWithStatusTwoAndWritesNothing) {
+  const std::string dir = fresh_folder("cli-bad");
+  std::filesystem::create_directories(dir);
+  const std::string scene = dir + "/scene.json";
+  std::ofstream(scene) << R"({"scenario": "silo", "geometry": {"half_width": 5, "orifice_half_width": 6}})";
+  EXPECT_EQ(run_binary("run " + scene + " --out " + dir + "/out"), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+  std::ofstream(scene) << R"({"scenario": "silo", "geometry": )";  // truncated: malformed JSON
+  EXPECT_EQ(run_binary("run " + scene + " --out " + dir + "/out"), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+  EXPECT_EQ(run_binary("schema silo"), 0);
+  EXPECT_EQ(run_binary("schema hopper"), 2);
+  EXPECT_EQ(run_binary("list"), 0);
+}
+
+TEST(CommandLine, AFinishedFolderIsNotOverwrittenWithoutForce) {
+  const std::string dir = fresh_folder("cli-finished");
+  std::filesystem::create_directories(dir);
+  const std::string scene = dir + "/box.json";
+  std::ofstream(scene) << R"({"scenario": "box", "particles": {"lattice": {"hi": [3, 3, 3]}}, "run": {"steps": 10}})";
+  ASSERT_EQ(run_binary("run " + scene + " --out " + dir + "/out"), 0);
+  const std::string manifest = read_text(dir + "/out/manifest.json");
+  EXPECT_NE(manifest.find("\"finished\""), std::string::npos);
+  EXPECT_EQ(run_binary("run " + scene + " --out " + dir + "/out"), 2);
+  EXPECT_EQ(read_text(dir + "/out/manifest.json"), manifest);  // untouched
+  EXPECT_EQ(run_binary("run " + scene + " --out " + dir + "/out --force"), 0);
+}
+#endif
+
+}  // namespace
+}  // namespace sfrdem::testing

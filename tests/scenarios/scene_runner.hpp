@@ -1,0 +1,65 @@
+#pragma once
+// Runs a scene from JSON in-process into a fresh folder, as `sfrdem run` does.
+#include "io/results_folder.hpp"
+#include "scenarios/scenario.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace sfrdem::testing {
+
+inline std::string fresh_folder(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sfrdem-test-" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+struct SceneOutcome {
+  std::string dir;
+  nlohmann::json manifest;
+};
+
+inline SceneOutcome run_scene(const nlohmann::json& input, const std::string& dir, double stop_at = INFINITY,
+                              bool resume = false, int threads = 1) {
+  auto scene = scenarios::load_scene(input, "test-scene.json");
+  if (!resume) io::prepare_results_folder(dir, io::FolderMode::fresh, true);
+  scenarios::RunOptions options;
+  options.output_dir = dir;
+  options.threads = threads;
+  options.resume = resume;
+  options.stop_at = stop_at;
+  io::Manifest manifest(dir, {"test", "test"}, "test-scene.json", scene.config.json());
+  scene.scenario->run(options, manifest);
+  return {dir, manifest.data()};
+}
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Rows of a CSV file (header skipped), as numbers.
+inline std::vector<std::vector<double>> read_csv(const std::string& path) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream text(read_text(path));
+  std::string line;
+  std::getline(text, line);
+  while (std::getline(text, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) row.push_back(cell == "nan" ? NAN : std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace sfrdem::testing
