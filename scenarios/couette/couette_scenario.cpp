@@ -5,10 +5,14 @@
 // thin height slices. Optionally only a wedge of the ring is simulated, with rotationally periodic faces.
 #include "engine/displacement_profiles.hpp"
 #include "engine/profile_serialization.hpp"
+#include "io/atomic_file.hpp"
 #include "io/csv_table.hpp"
 #include "io/engine_config.hpp"
 #include "io/snapshot_file.hpp"
 #include "scenarios/chapter_scene.hpp"
+#include "scenarios/comparison/couette_comparison.hpp"
+#include "scenarios/comparison/run_report.hpp"
+#include "scenarios/comparison/sfr_settings.hpp"
 #include "scenarios/scene_schema.hpp"
 #include "sfr/profile_fits.hpp"
 
@@ -27,6 +31,7 @@ io::Schema couette_schema() {
   io::Schema s = io::engine_schema();
   s.include(packing_schema(4848.0, 48.0, 322.0));
   s.include(output_schema());
+  s.include(sfr_schema());
   s.integer("seed", 1, Range::at_least(0), "random seed of the packing");
   s.number("geometry.container_radius", 64.0, "d", Range::positive(), "the cylindrical container the packing is poured into");
   s.number("geometry.inner_radius", 40.0, "d", Range::positive(), "r_in: the driven band ends here");
@@ -307,8 +312,21 @@ void CouetteScenario::write_results(const Simulation&, const std::string& dir, n
                         {"fit_window", {fit_lo_, fit_hi_}},
                         {"half_width", fits},
                         {"pairs_used", profiles_->statistics().pairs_used}};
-  spdlog::info("couette: half-width b = {:.3f} +- {:.3f} d (linear velocity, {} < r < {})",
-               fits["linear"]["half_width"].get<double>(), fits["linear"]["uncertainty"].get<double>(), fit_lo_, fit_hi_);
+  const CouetteMeasurement measured{r_in_, r_out_, fit_lo_, fit_hi_, profiles_->linear_profile(0),
+                                    profiles_->block_linear_profiles(0)};
+  const nlohmann::json comparison = compare_couette(config(), measured, dir);
+  io::write_atomically((fs::path(dir) / "comparison.json").string(), [&](std::ostream& o) {
+    o << nlohmann::json{{"scene", "couette"}, {"inputs", config().json()}, {"comparison", comparison},
+                        {"dem", results["couette"]}}
+             .dump(2)
+      << "\n";
+  });
+  results["comparison"] = comparison;
+  write_run_report(dir, "couette", comparison, results);
+  spdlog::info("couette: half-width b = {:.3f} +- {:.3f} d (DEM, {} velocity, {} < r < {}); SFR {:.3f} d ({})",
+               comparison["half_width_dem"].get<double>(), comparison.value("half_width_dem_uncertainty", NAN),
+               config().text("sfr.fit_quantity"), fit_lo_, fit_hi_, comparison["half_width_sfr"].get<double>(),
+               config().text("sfr.wall"));
 }
 
 const ScenarioRegistration registration{{

@@ -5,10 +5,14 @@
 #include "engine/displacement_profiles.hpp"
 #include "engine/flow_rate_profile.hpp"
 #include "engine/profile_serialization.hpp"
+#include "io/atomic_file.hpp"
 #include "io/csv_table.hpp"
 #include "io/engine_config.hpp"
 #include "io/snapshot_file.hpp"
 #include "scenarios/chapter_scene.hpp"
+#include "scenarios/comparison/run_report.hpp"
+#include "scenarios/comparison/sfr_settings.hpp"
+#include "scenarios/comparison/silo_comparison.hpp"
 #include "scenarios/scene_schema.hpp"
 #include "sfr/profile_fits.hpp"
 
@@ -28,6 +32,7 @@ io::Schema silo_schema() {
   io::Schema s = io::engine_schema();
   s.include(packing_schema(378.0, 130.0, 112.0));
   s.include(output_schema());
+  s.include(sfr_schema());
   s.integer("seed", 1, Range::at_least(0), "random seed of the packing");
   s.number("geometry.half_width", 75.0, "d", Range::positive(), "side walls at x = -W and x = +W");
   s.number("geometry.depth", 8.0, "d", Range::positive(), "periodic width in y");
@@ -323,6 +328,18 @@ void SiloScenario::write_results(const Simulation&, const std::string& dir, nloh
   out["pairs_used"] = profiles_->statistics().pairs_used;
   out["reinserted"] = reinserted_;
   results["silo"] = out;
+  SiloMeasurement measured{half_width_, orifice_, packing().bed_height, heights_, {}, {}};
+  for (std::size_t h = 0; h < heights_.size(); ++h) {
+    measured.profiles.push_back(profiles_->velocity_profile(h));
+    measured.block_profiles.push_back(profiles_->block_velocity_profiles(h));
+  }
+  const nlohmann::json comparison = compare_silo(config(), measured, dir);
+  io::write_atomically((fs::path(dir) / "comparison.json").string(), [&](std::ostream& o) {
+    o << nlohmann::json{{"scene", "silo"}, {"inputs", config().json()}, {"comparison", comparison}, {"dem", out}}.dump(2)
+      << "\n";
+  });
+  results["comparison"] = comparison;
+  write_run_report(dir, "silo", comparison, results);
   spdlog::info("silo: flow rate {:.1f} +- {:.1f} /tau in the window; W^2 slope {:.3f} d", rate.rate, rate.standard_error,
                out.value("width2_slope", NAN));
 }

@@ -1,0 +1,22 @@
+#pragma once
+// The comparison's human side: PNG plots (by the matplotlib script beside this file) and a short
+// report.md that embeds them and says in one line each what agrees and what does not.
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace sfrdem::scenarios {
+
+// "silo" or "couette"; `comparison` is what compare_silo / compare_couette returned.
+void write_run_report(const std::string& dir, const std::string& scene, const nlohmann::json& comparison,
+                      const nlohmann::json& results);
+
+// Runs a plot script (python3 + matplotlib) with arguments; returns false, with a warning, when it
+// cannot (no python3 or matplotlib): plots are a convenience, never a reason to fail a run.
+bool run_plot_script(const std::string& script, const std::string& arguments);
+std::string scripts_dir();
+
+// One-line verdicts: "agrees" within two combined standard errors, else by how much and how many.
+std::string verdict(const std::string& what, double dem, double dem_error, double sfr, const std::string& unit);
+
+}  // namespace sfrdem::scenarios

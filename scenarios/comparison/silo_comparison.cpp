@@ -1,0 +1,123 @@
+#include "scenarios/comparison/silo_comparison.hpp"
+
+#include "engine/profile_bins.hpp"
+#include "io/csv_table.hpp"
+#include "scenarios/comparison/sfr_settings.hpp"
+#include "sfr/parse_option.hpp"
+#include "sfr/profile_fits.hpp"
+#include "sfr/silo_prediction.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+namespace sfrdem::scenarios {
+
+namespace {
+
+// The profile divided by its flux sum(v) dx, so that DEM (particles per tau) and SFR (per unit flux)
+// compare in shape.
+sfr::Profile unit_flux(sfr::Profile p) {
+  double total = 0.0;
+  const double dx = p.size() > 1 ? p.position[1] - p.position[0] : 1.0;
+  for (double v : p.value) total += v * dx;
+  if (total > 0.0) {
+    for (double& v : p.value) v /= total;
+    for (double& u : p.uncertainty) u /= total;
+  }
+  return p;
+}
+
+template <class Fit>
+double or_nan(Fit fit) {
+  try {
+    return fit();
+  } catch (const std::exception&) {
+    return NAN;
+  }
+}
+
+}  // namespace
+
+nlohmann::json compare_silo(const io::Config& c, const SiloMeasurement& dem, const std::string& dir) {
+  sfr::SiloParams params;
+  params.phi_deg = c.number("sfr.phi");
+  params.Ls = c.number("sfr.Ls");
+  params.drift = drift_options(c);
+  params.influence = influence_options(c);
+  params.orifice_half_width = dem.orifice_half_width;
+  params.wall_half_width = dem.half_width;
+  params.free_surface_height = std::max(dem.bed_height, *std::max_element(dem.heights.begin(), dem.heights.end()) + 1.0);
+  params.heights = dem.heights;
+  params.x_bin = dem.profiles.empty() || dem.profiles[0].size() < 2 ? 1.0
+                                                                      : dem.profiles[0].position[1] - dem.profiles[0].position[0];
+  params.equation = sfr::parse_option<sfr::SiloEquation>(c.text("sfr.equation"));
+  const sfr::SiloPrediction prediction = sfr::silo_prediction(params);
+
+  const sfr::FitWindow across{-dem.half_width, dem.half_width};
+  nlohmann::json out;
+  out["sfr_options"] = sfr_options_json(c);
+  out["heights"] = nlohmann::json::array();
+  io::CsvTable table({"z", "x", "dem_v", "dem_v_uncertainty", "dem_samples", "sfr_v", "sfr_v_raw"});
+  std::vector<double> z_dem, w2_dem, z_sfr, w2_sfr;
+  std::vector<std::vector<double>> block_w2;
+  for (std::size_t h = 0; h < dem.heights.size(); ++h) {
+    const double z = dem.heights[h];
+    const sfr::Profile d = unit_flux(dem.profiles[h]);
+    const sfr::Profile& s = prediction.heights[h].smoothed;
+    const sfr::Profile& s_raw = prediction.heights[h].raw;
+    // Shape error: root-mean-square difference of the unit-flux profiles, relative to the SFR peak.
+    double peak = 0.0, sq = 0.0;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < std::min(d.size(), s.size()); ++k) {
+      peak = std::max(peak, s.value[k]);
+      sq += (d.value[k] - s.value[k]) * (d.value[k] - s.value[k]);
+      ++n;
+      table.add_row({z, d.position[k], d.value[k], d.uncertainty.empty() ? NAN : d.uncertainty[k],
+                     d.samples.empty() ? NAN : d.samples[k], s.value[k], s_raw.value[k]});
+    }
+    const double w2 = or_nan([&] { return sfr::mean_square_width(dem.profiles[h], across, 0.0).width2; });
+    std::vector<double> per_block;
+    for (const auto& b : dem.block_profiles[h])
+      per_block.push_back(or_nan([&] { return sfr::mean_square_width(b, across, 0.0).width2; }));
+    const BlockEstimate e = estimate_from_blocks(per_block);
+    const double gauss_dem = or_nan([&] { return sfr::fit_gaussian(d, across, 0.0).variance; });
+    out["heights"].push_back({{"z", z},
+                              {"width2_dem", w2},
+                              {"width2_dem_uncertainty", e.standard_error},
+                              {"width2_sfr", prediction.heights[h].binned.width2},
+                              {"gaussian_variance_dem", gauss_dem},
+                              {"gaussian_variance_sfr", prediction.heights[h].gaussian.variance},
+                              {"profile_error", n ? std::sqrt(sq / n) / peak : NAN}});
+    if (std::isfinite(w2)) {
+      z_dem.push_back(z);
+      w2_dem.push_back(w2);
+      block_w2.push_back(per_block);
+    }
+    z_sfr.push_back(z);
+    w2_sfr.push_back(prediction.heights[h].binned.width2);
+  }
+  table.write((std::filesystem::path(dir) / "comparison_profiles.csv").string());
+  if (z_dem.size() >= 2) {
+    const auto line = sfr::fit_line(z_dem, w2_dem);
+    std::vector<double> slopes, intercepts;
+    for (std::size_t b = 0; b < (block_w2.empty() ? 0 : block_w2[0].size()); ++b) {
+      std::vector<double> y;
+      for (const auto& per : block_w2) y.push_back(per[b]);
+      const auto f = sfr::fit_line(z_dem, y);
+      slopes.push_back(f.slope);
+      intercepts.push_back(f.intercept);
+    }
+    out["dem"] = {{"width2_slope", line.slope},
+                  {"width2_slope_uncertainty", estimate_from_blocks(slopes).standard_error},
+                  {"width2_intercept", line.intercept},
+                  {"width2_intercept_uncertainty", estimate_from_blocks(intercepts).standard_error}};
+  }
+  const auto sfr_line = sfr::fit_line(z_sfr, w2_sfr);
+  out["sfr"] = {{"width2_slope", sfr_line.slope},
+                {"width2_intercept", sfr_line.intercept},
+                {"width2_slope_theory", prediction.width2_slope_theory},
+                {"width2_intercept_theory", prediction.width2_intercept_theory}};
+  return out;
+}
+
+}  // namespace sfrdem::scenarios
