@@ -11,6 +11,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -120,6 +121,20 @@ const ScenarioRegistration registration{{
     "a box with optional walls and periodic axes, gravity and particles from a lattice or a LAMMPS file",
     box_schema,
     [](const io::Config& config) { return std::make_unique<BoxScenario>(config); },
+    [](const io::Config& config) {
+      // Lattice sites, or the file's particles counted by reading it.
+      double n = 0;
+      if (config.text("particles.source") == "lattice") {
+        const Vec3 extent = config.vector3("particles.lattice.hi") - config.vector3("particles.lattice.lo");
+        const double a = config.number("particles.lattice.spacing");
+        n = std::floor(extent.x() / a) * std::floor(extent.y() / a) * std::floor(extent.z() / a);
+      } else {
+        Simulation probe(io::simulation_settings(config, 1));
+        add_particles(config, probe);
+        n = static_cast<double>(probe.particles().size());
+      }
+      return n * static_cast<double>(config.integer("run.steps"));
+    },
 }};
 
 }  // namespace

@@ -36,6 +36,8 @@ struct ScenarioType {
   std::string description;
   std::function<io::Schema()> schema;  // without the "scenario" key itself
   std::function<std::unique_ptr<Scenario>(const io::Config&)> make;
+  // Particle-steps the whole run will take (for cost estimates of campaigns), from the configuration.
+  std::function<double(const io::Config&)> estimate_particle_steps;
 };
 
 class ScenarioRegistry {

@@ -31,6 +31,15 @@ io::Schema packing_schema(double pour_rate, double pour_z, double settle_time) {
   return s;
 }
 
+double packing_tau(const io::Config& c, double particles, double base_area) {
+  const std::string method = c.text("packing.method");
+  if (method == "pour") return particles / c.number("packing.pour.rate") + c.number("packing.settle_time");
+  if (method == "file") return 10.0;
+  const double d = c.number("particles.diameter");
+  const double height = particles * M_PI / 6.0 * d * d * d / (c.number("packing.generate.fraction") * base_area);
+  return 2.0 * std::sqrt(2.0 * height) + 10.0;
+}
+
 io::Schema output_schema() {
   io::Schema s;
   s.number("output.dump_every", 0.0, "tau", Range::non_negative(), "LAMMPS text dumps in dump/ (0: none)");

@@ -1,5 +1,6 @@
 #pragma once
 // Keys shared by the chapter's scenes: the packing (pour, generator or file) and the run's outputs.
+#include "io/config.hpp"
 #include "io/schema.hpp"
 
 namespace sfrdem::scenarios {
@@ -7,6 +8,10 @@ namespace sfrdem::scenarios {
 // packing.*: method (pour | generate | file), pour.* (rate, region heights, interval), settle time,
 // the generator's loose fraction and kinetic-energy threshold, file, save.
 io::Schema packing_schema(double pour_rate, double pour_z, double settle_time);
+// Simulated time (tau) the packing takes, to estimate a run's cost: the pour and its settle, or the
+// generator's fall from its loose fill (twice the free-fall time) and about ten tau of settling.
+double packing_tau(const io::Config& config, double particles, double base_area);
+
 // output.*: intervals of dumps, VTK and checkpoints in tau.
 io::Schema output_schema();
 

@@ -139,6 +139,8 @@ class CouetteScenario : public ChapterScene {
     if (wedge_ < 2.0 * M_PI - 1e-12) sim.boundaries().set_wedge(wedge_, Vec3::Zero());
   }
 
+
+ public:
   FillRegion fill_region() const override {
     FillRegion r;
     r.shape = FillRegion::Shape::annulus;
@@ -148,11 +150,15 @@ class CouetteScenario : public ChapterScene {
     r.z_lo = 0.0;
     return r;
   }
+
+ public:
   std::uint64_t particle_count() const override {
     // The thesis's number per unit floor area, over the region filled.
     const double full = M_PI * container_ * container_;
     return static_cast<std::uint64_t>(std::llround(config().integer("particles.count") * fill_region().base_area() / full));
   }
+
+ protected:
   std::pair<Vec3, Vec3> dump_box() const override {
     return {Vec3(-container_, -container_, -1.0), Vec3(container_, container_, config().number("packing.pour.z_hi") + 1.0)};
   }
@@ -334,6 +340,12 @@ const ScenarioRegistration registration{{
     "the thesis's annular Couette cell: pack, carve driven band, gap and frozen layer, shear, measure omega(r)",
     couette_schema,
     [](const io::Config& config) { return std::make_unique<CouetteScenario>(config); },
+    [](const io::Config& c) {
+      const CouetteScenario scene(c);
+      const double n = static_cast<double>(scene.particle_count()), dt = c.number("time.dt");
+      const double shear = c.is_null("shear.duration") ? 11.0 / c.number("shear.angular_velocity") : c.number("shear.duration");
+      return (packing_tau(c, n, scene.fill_region().base_area()) + shear) * n / dt;
+    },
 }};
 
 }  // namespace

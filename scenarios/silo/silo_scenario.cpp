@@ -349,6 +349,11 @@ const ScenarioRegistration registration{{
     "the thesis's wide quasi-2D draining silo: pour or generate a packing, open a slot orifice, measure v_z(x) and W^2(z)",
     silo_schema,
     [](const io::Config& config) { return std::make_unique<SiloScenario>(config); },
+    [](const io::Config& c) {
+      const double n = static_cast<double>(c.integer("particles.count")), dt = c.number("time.dt");
+      return (packing_tau(c, n, 2.0 * c.number("geometry.half_width") * c.number("geometry.depth")) +
+              0.9 * c.number("drain.duration")) * n / dt;  // about a tenth drains out by the end
+    },
 }};
 
 }  // namespace
