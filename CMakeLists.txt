@@ -31,10 +31,11 @@ if(SFRDEM_NATIVE)
   target_compile_options(sfrdem_options INTERFACE -march=native)
 endif()
 if(SFRDEM_SANITIZE)
-  # -O1 keeps the physics tests fast enough under the sanitizers.
-  target_compile_options(sfrdem_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                  -fno-sanitize-recover=undefined -O1)
-  target_link_options(sfrdem_options INTERFACE -fsanitize=address,undefined)
+  # -O1 keeps the physics tests fast enough under the sanitizers. The vptr check is off: oneTBB's flow
+  # graph downcasts its own tasks in ways that check cannot follow across the uninstrumented libtbb.
+  target_compile_options(sfrdem_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr
+                                                  -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
+  target_link_options(sfrdem_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 # The git revision goes into every manifest so that a result can be traced to its code.

@@ -1,5 +1,6 @@
 # Tests are found by their names: every tests/<folder>/*_test.cpp joins that folder's test program.
-include(GoogleTest)
+# Each program is one ctest entry, so that an expensive fixture (a whole scene run once for several
+# checks) runs once; GoogleTest itself reports every test by name.
 
 function(sfrdem_test_folder folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
@@ -13,7 +14,8 @@ function(sfrdem_test_folder folder)
                                                SFRDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                SFRDEM_BINARY="$<TARGET_FILE:sfrdem>")
   add_dependencies(${target} sfrdem)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+  add_test(NAME ${folder} COMMAND ${target} --gtest_color=no)
+  set_tests_properties(${folder} PROPERTIES LABELS ${folder} TIMEOUT 1500)
 endfunction()
 
 sfrdem_test_folder(engine sfrdem_engine)

@@ -1,0 +1,70 @@
+// sfrdem study stability [--out DIR]: the stability map of every integrator and contact law.
+#include "app/command.hpp"
+#include "io/atomic_file.hpp"
+#include "io/results_folder.hpp"
+#include "scenarios/comparison/run_report.hpp"
+#include "scenarios/studies/stability_map.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <iostream>
+
+namespace sfrdem::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct StabilityArguments {
+  std::string out = "results/stability";
+  int threads = 1;
+  bool force = false;
+};
+
+void run_stability(const StabilityArguments& a) {
+  io::prepare_results_folder(a.out, io::FolderMode::fresh, a.force);
+  scenarios::StabilitySettings settings;
+  settings.threads = a.threads;
+  spdlog::info("stability map: {} step sizes x 3 tests x 4 methods", settings.dt_over_tc.size());
+  const auto points = scenarios::stability_map(settings);
+  nlohmann::json all = nlohmann::json::array();
+  std::string csv = "law,integrator,test,dt_over_tc,energy_error,max_overlap,failed\n";
+  for (const auto& p : points) {
+    csv += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{}\n", law_name(p.law), integrator_name(p.integrator),
+                       scenarios::stability_test_name(p.test), p.dt_over_tc, p.energy_error, p.max_overlap,
+                       p.failed ? 1 : 0);
+    all.push_back({{"law", law_name(p.law)},
+                   {"integrator", integrator_name(p.integrator)},
+                   {"test", scenarios::stability_test_name(p.test)},
+                   {"dt_over_tc", p.dt_over_tc},
+                   {"energy_error", p.energy_error},
+                   {"max_overlap", p.max_overlap},
+                   {"failed", p.failed},
+                   {"diagnosis", p.diagnosis}});
+  }
+  io::write_atomically((fs::path(a.out) / "stability.csv").string(), [&](std::ostream& o) { o << csv; });
+  const nlohmann::json rule = scenarios::dt_rule_from_map(points);
+  io::write_atomically((fs::path(a.out) / "stability.json").string(), [&](std::ostream& o) {
+    o << nlohmann::json{{"points", all}, {"dt_rule", rule}}.dump(2) << "\n";
+  });
+  scenarios::run_plot_script("../studies/plot_stability.py", "'" + a.out + "'");
+  for (const auto& r : rule)
+    std::cout << r["law"].get<std::string>() << " / " << r["integrator"].get<std::string>() << ": accurate up to dt = "
+              << r["accurate_up_to_dt_over_tc"] << " t_c, fails from " << r["fails_from_dt_over_tc"] << " t_c\n";
+  std::cout << "results in " << a.out << "\n";
+}
+
+const CommandRegistration registration{"study", [](CLI::App& program) {
+  auto* study = program.add_subcommand("study", "studies of the methods: stability map, speed against accuracy");
+  study->require_subcommand(1);
+  auto args = std::make_shared<StabilityArguments>();
+  auto* stability = study->add_subcommand(
+      "stability", "sweep dt past failure for every integrator and law on a collision, a packing at rest and a flow");
+  stability->add_option("--out", args->out, "results folder (default results/stability)");
+  stability->add_option("--threads", args->threads, "worker threads")->check(CLI::Range(1, 1024));
+  stability->add_flag("--force", args->force, "overwrite a results folder that holds earlier results");
+  stability->callback([args] { run_stability(*args); });
+}};
+
+}  // namespace
+}  // namespace sfrdem::app
