@@ -1,0 +1,145 @@
+#include "scenarios/campaign/sweep.hpp"
+
+#include "io/config_error.hpp"
+#include "scenarios/campaign/campaign_cost.hpp"
+#include "scenarios/campaign/campaign_expansion.hpp"
+#include "scenarios/campaign/campaign_folder.hpp"
+#include "scenarios/campaign/campaign_report.hpp"
+#include "scenarios/campaign/campaign_runner.hpp"
+#include "scenarios/campaign/slurm_script.hpp"
+#include "scenarios/campaign/throughput_calibration.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fcntl.h>
+#include <filesystem>
+#include <iostream>
+#include <sys/file.h>
+#include <thread>
+#include <unistd.h>
+
+namespace sfrdem::scenarios::campaign {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const char* state_name(CaseState s) {
+  switch (s) {
+    case CaseState::finished: return "finished";
+    case CaseState::failed: return "failed";
+    case CaseState::resumable: return "to resume";
+    case CaseState::restartable: return "to restart";
+    default: return "to run";
+  }
+}
+
+// One sweep per folder at a time: two would start the same cases twice.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& root) {
+    const std::string path = root + "/.sweep.lock";
+    fd_ = ::open(path.c_str(), O_CREAT | O_RDWR, 0644);
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX | LOCK_NB) != 0)
+      throw io::ConfigError(root, "", "another sweep is running in this folder (it holds " + path + ")");
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+Throughput throughput_for(const SweepOptions& o, const Campaign& campaign, const CampaignLayout& layout, int threads) {
+  if (o.throughput > 0) return {o.throughput, "given with --throughput"};
+  const Throughput measured = measured_by_finished_cases(campaign, layout, threads);
+  if (measured.particle_steps_per_second > 0) return measured;
+  return calibrate_throughput(campaign.cases.front().scene, threads);
+}
+
+}  // namespace
+
+int run_sweep(const SweepOptions& o) {
+  // Every input problem is found before anything is written.
+  const Campaign campaign = expand_campaign(read_campaign_file(o.campaign_file));
+  const std::string root = !o.slurm_dir.empty() ? o.slurm_dir
+                           : !o.out.empty()     ? o.out
+                                                : (fs::path("results") / fs::path(o.campaign_file).stem()).string();
+  const CampaignLayout layout{root};
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = std::max(1, o.jobs);
+  const int threads = o.threads > 0 ? o.threads : std::max(1, hardware / jobs);
+
+  std::vector<CaseStatus> statuses;
+  std::vector<std::string> states;
+  std::vector<bool> to_run;
+  for (const auto& c : campaign.cases) {
+    statuses.push_back(read_case_status(layout, c));
+    states.push_back(state_name(statuses.back().state));
+    to_run.push_back(initial_status(statuses.back(), o.retry_failed) == "pending");
+  }
+
+  if (o.report_only) {
+    if (!fs::exists(root)) throw io::ConfigError(root, "", "holds no campaign to report on");
+    const json results = write_campaign_report(campaign, layout);
+    std::size_t finished = 0;
+    for (const auto& c : results["cases"]) finished += c["status"] == "finished" ? 1 : 0;
+    std::cout << "campaign report of " << finished << " finished case" << (finished == 1 ? "" : "s") << " of "
+              << campaign.cases.size() << ": " << root << "/report.md, " << root << "/campaign.json\n";
+    return 0;
+  }
+
+  const Throughput throughput = throughput_for(o, campaign, layout, threads);
+  const CostEstimate cost = estimate_cost(campaign, to_run, throughput, o.slurm_dir.empty() ? jobs : 1 << 20);
+  std::cout << describe_plan(campaign, states, cost, throughput, o.slurm_dir.empty() ? jobs : 1, threads);
+  if (o.slurm_dir.empty() && jobs * threads > hardware)
+    spdlog::warn("sweep: {} cases at once with {} thread{} each is more than the {} hardware threads: they will share "
+                 "cores and run slower than estimated",
+                 jobs, threads, threads == 1 ? "" : "s", hardware);
+  if (o.dry_run) {
+    std::cout << "dry run: every case is valid; nothing was written (campaign folder would be " << root << ")\n";
+    return 0;
+  }
+
+  fs::create_directories(root);
+  const FolderLock lock(root);
+  write_scenes(campaign, layout);
+  json manifest = campaign_manifest(campaign, layout);
+  manifest["estimate"] = {{"particle_steps", cost.particle_steps},
+                          {"seconds", cost.seconds},
+                          {"throughput", throughput.particle_steps_per_second},
+                          {"throughput_measured", throughput.how},
+                          {"jobs", jobs},
+                          {"threads_per_case", threads}};
+  for (std::size_t k = 0; k < campaign.cases.size(); ++k)
+    manifest["cases"][k]["status"] = initial_status(statuses[k], o.retry_failed);
+
+  if (!o.slurm_dir.empty()) {
+    manifest["status"] = "emitted for Slurm";
+    manifest["updated"] = utc_now();
+    write_json(layout.manifest_file(), manifest);
+    double longest = 0.0;
+    for (const double s : cost.case_seconds) longest = std::max(longest, std::isfinite(s) ? s : 0.0);
+    write_slurm_files(campaign, layout,
+                      {o.program, fs::absolute(o.campaign_file).lexically_normal().string(), threads, longest});
+    std::cout << "Slurm job array written to " << root << "/sweep.slurm; submit it with " << root
+              << "/submit.sh (the report follows with `sfrdem sweep " << o.campaign_file << " --out " << root
+              << " --report-only`)\n";
+    return 0;
+  }
+
+  const int status = run_cases(campaign, layout, statuses, manifest, {o.program, jobs, threads, o.retry_failed});
+  if (status != 130) {
+    write_campaign_report(campaign, layout);
+    spdlog::info("sweep: campaign report in {}/report.md and {}/campaign.json", root, root);
+  }
+  return status;
+}
+
+}  // namespace sfrdem::scenarios::campaign
