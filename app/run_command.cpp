@@ -16,6 +16,7 @@ struct RunArguments {
   std::string file;
   std::string out;
   std::string resume;
+  double stop_at = INFINITY;
   int threads = 1;
   bool force = false;
 };
@@ -43,6 +44,7 @@ void run_scene(const RunArguments& a) {
   options.output_dir = out;
   options.threads = a.threads;
   options.resume = resume;
+  options.stop_at = a.stop_at;
   options.build = {SFRDEM_VERSION, SFRDEM_GIT_REVISION};
   options.input_file = a.file;
   io::Manifest manifest(out, options.build, a.file, scene.config.json());
@@ -84,6 +86,9 @@ const CommandRegistration registration{"run", [](CLI::App& program) {
   run->add_option("--resume", args->resume, "continue the interrupted run in this results folder from its checkpoint")
       ->excludes("--out")
       ->excludes("--force");
+  run->add_option("--stop-at", args->stop_at,
+                  "stop at this simulated time (tau) with a checkpoint, to be continued with --resume")
+      ->check(CLI::PositiveNumber);
   run->callback([args] { run_scene(*args); });
 }};
 

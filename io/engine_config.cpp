@@ -19,6 +19,8 @@ Schema engine_schema() {
   s.number("time.dt", 1e-4, "tau", Range::positive(), "time step");
   s.text("time.integrator", "velocity_verlet", {"velocity_verlet", "symplectic_euler"},
          "time integrator (velocity_verlet is LAMMPS fix nve/sphere)");
+  s.boolean("time.allow_unstable_dt", false,
+            "run even when dt exceeds 0.4 of the collision time (the stability map's failure line)");
   s.number("neighbor.skin", 0.1, "d", Range::non_negative(), "Verlet skin; lists rebuild when a particle moved half of it");
   s.boolean("neighbor.exclude_rigid_pairs", true,
             "leave frozen-frozen, driven-driven and driven-frozen pairs out of the lists (they never move apart)");

@@ -36,6 +36,7 @@ io::Schema box_schema() {
 class BoxScenario : public Scenario {
  public:
   explicit BoxScenario(const io::Config& config) : config_(config) {
+    check_time_step(config);
     const Vec3 lo = config.vector3("box.lo"), hi = config.vector3("box.hi");
     for (int a = 0; a < 3; ++a)
       if (!(hi[a] > lo[a])) config.error("box.hi", "must exceed box.lo on every axis");

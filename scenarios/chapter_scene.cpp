@@ -17,7 +17,9 @@ namespace sfrdem::scenarios {
 
 namespace fs = std::filesystem;
 
-ChapterScene::ChapterScene(io::Config config, std::string name) : config_(std::move(config)), name_(std::move(name)) {}
+ChapterScene::ChapterScene(io::Config config, std::string name) : config_(std::move(config)), name_(std::move(name)) {
+  check_time_step(config_);
+}
 
 void ChapterScene::record_thermo(const Simulation& s) {
   const double n = std::max<double>(1.0, static_cast<double>(s.particles().size()));

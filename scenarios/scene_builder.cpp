@@ -1,19 +1,35 @@
 #include "scenarios/scene_builder.hpp"
 
 #include "engine/random.hpp"
+#include "engine/time_step_rule.hpp"
 #include "io/engine_config.hpp"
 #include "io/lammps_files.hpp"
 
 #include <cmath>
 #include <filesystem>
 
+#include <spdlog/spdlog.h>
+
 namespace sfrdem::scenarios {
 
 std::unique_ptr<Simulation> make_simulation(const io::Config& config, int threads) {
   auto simulation = std::make_unique<Simulation>(io::simulation_settings(config, threads));
+
   if (config.has("walls"))
     for (auto& wall : io::walls_from(config, "walls")) simulation->add_wall(std::move(wall));
   return simulation;
+}
+
+void check_time_step(const io::Config& config) {
+  const SimulationSettings s = io::simulation_settings(config, 1);
+  // The dt rule of the stability map, for a pair of the scene's particles meeting at 1 d/tau.
+  const double d = config.has("particles.diameter") ? config.number("particles.diameter") : 1.0;
+  const double m = config.has("particles.density") ? config.number("particles.density") * M_PI / 6.0 * d * d * d : 1.0;
+  const TimeStepContext context{s.dt, s.law, collision_scales(s.law, s.pair, 0.5 * m, 0.25 * d, 1.0), 1.0};
+  const TimeStepAssessment assessment = assess_time_step(context);
+  if (assessment.verdict == TimeStepVerdict::unstable && !config.boolean("time.allow_unstable_dt"))
+    config.error("time.dt", assessment.message + " (set time.allow_unstable_dt to run anyway)");
+  if (assessment.verdict != TimeStepVerdict::safe) spdlog::warn("{}", assessment.message);
 }
 
 io::Schema particle_source_schema() {

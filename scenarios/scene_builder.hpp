@@ -10,6 +10,9 @@
 namespace sfrdem::scenarios {
 
 std::unique_ptr<Simulation> make_simulation(const io::Config& config, int threads);
+// The stability map's dt rule: warns outside the accurate range, refuses (io::ConfigError on time.dt)
+// beyond the failure line unless time.allow_unstable_dt. Scenes call it while validating their input.
+void check_time_step(const io::Config& config);
 
 // Keys particles.* : source (lattice | lammps_data | lammps_dump), file, frozen_types, lattice.*.
 io::Schema particle_source_schema();

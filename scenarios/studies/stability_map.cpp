@@ -100,7 +100,7 @@ Run collision(SimulationSettings s, double dt) {
 // drag and then restored for every step size.
 std::string settled_column(const SimulationSettings& base) {
   SimulationSettings s = base;
-  s.dt = 0.005 * collision_time(base);
+  s.dt = 0.02 * collision_time(base);
   Simulation sim(s);
   LooseFillSettings fill;
   fill.region.x_hi = fill.region.y_hi = 4.2;
@@ -114,13 +114,12 @@ std::string settled_column(const SimulationSettings& base) {
   sim.boundaries().set_periodic_box(Vec3::Zero(), Vec3(4.2, 4.2, 50.0), {true, true, false});
   sim.add_wall(floor_wall(s));
   sim.initialise();
-  // Fall, then settle under a drag, then let the drag go and settle again: the column must be at rest
-  // without help before the step sizes are tried on it.
+  // Fall, then settle under a gentle drag until at rest (KE/N ~ 1e-12 m g d). A strong drag would
+  // hold the loose column in a slow, overdamped creep instead.
   sim.run(static_cast<std::uint64_t>(4.0 / s.dt));
-  sim.set_viscous_damping(5.0);
-  sim.run(static_cast<std::uint64_t>(6.0 / s.dt));
+  sim.set_viscous_damping(0.5);
+  sim.run(static_cast<std::uint64_t>(20.0 / s.dt));
   sim.set_viscous_damping(0.0);
-  sim.run(static_cast<std::uint64_t>(1.0 / s.dt));
   std::ostringstream state;
   sim.save_state(state);
   return state.str();
@@ -196,9 +195,9 @@ std::vector<StabilityPoint> stability_map(const StabilitySettings& settings) {
           StabilityPoint p{integrator, law, test, fraction, run.energy, run.max_overlap, run.stopped, run.diagnosis};
           if (test == StabilityTest::sheared_flow && !run.stopped) p.energy_error = std::fabs(run.energy / ref.energy - 1.0);
           // Unphysical without a stop: a collision that gains or loses half its energy, a packing at
-          // rest that starts to move (KE/N above 1e-3 m g d).
+          // rest that starts to move (KE/N above 1e-4 m g d, from about 1e-12 at rest).
           if (!run.stopped && test == StabilityTest::collision && !(p.energy_error < 0.5)) p.failed = true;
-          if (!run.stopped && test == StabilityTest::packing_at_rest && !(run.energy < 1e-3)) p.failed = true;
+          if (!run.stopped && test == StabilityTest::packing_at_rest && !(run.energy < 1e-4)) p.failed = true;
           points.push_back(p);
         }
       }
@@ -210,14 +209,18 @@ nlohmann::json dt_rule_from_map(const std::vector<StabilityPoint>& points) {
   nlohmann::json rule = nlohmann::json::array();
   for (const auto law : {ContactLawKind::hooke, ContactLawKind::hertz})
     for (const auto integrator : {Integrator::velocity_verlet, Integrator::symplectic_euler}) {
-      std::map<StabilityTest, double> overlap_ref;
+      std::map<StabilityTest, double> overlap_ref, energy_ref;
       double safe = 0.0, failure = INFINITY;
       std::map<double, bool> accurate;
       for (const auto& p : points) {
         if (p.law != law || p.integrator != integrator) continue;
-        if (!overlap_ref.count(p.test)) overlap_ref[p.test] = p.max_overlap;
+        if (!overlap_ref.count(p.test)) overlap_ref[p.test] = p.max_overlap, energy_ref[p.test] = p.energy_error;
         if (p.failed) failure = std::min(failure, p.dt_over_tc);
-        const bool energy_ok = p.test == StabilityTest::packing_at_rest ? p.energy_error < 1e-4 : p.energy_error < 0.01;
+        // At rest: no more trembling than the finest step leaves (Hertz without tangential damping never
+        // quite stops, dem.md D2), and none at all to speak of (1e-8 m g d).
+        const bool energy_ok = p.test == StabilityTest::packing_at_rest
+                                   ? p.energy_error <= std::max(1e-8, 2.0 * energy_ref[p.test])
+                                   : p.energy_error < 0.01;
         const bool overlap_ok = std::fabs(p.max_overlap / overlap_ref[p.test] - 1.0) < 0.1;
         if (!accurate.count(p.dt_over_tc)) accurate[p.dt_over_tc] = true;
         accurate[p.dt_over_tc] = accurate[p.dt_over_tc] && !p.failed && energy_ok && overlap_ok;

@@ -33,9 +33,9 @@ struct StabilitySettings {
 
 std::vector<StabilityPoint> stability_map(const StabilitySettings& settings);
 
-// The dt rule read off a map: per method, the largest dt/t_c at which every test stayed accurate
-// (energy error below 1 % and overlap within 10 % of the finest step's) and the smallest at which
-// one failed.
+// The dt rule read off a map: per method, the largest dt/t_c up to which every test stayed accurate
+// (collision and flow energies within 1 %, the packing no less at rest than at the finest step, overlaps
+// within 10 % of the finest step's) and the smallest at which one failed.
 nlohmann::json dt_rule_from_map(const std::vector<StabilityPoint>& points);
 
 }  // namespace sfrdem::scenarios

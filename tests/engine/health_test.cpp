@@ -2,6 +2,7 @@
 #include "test_support.hpp"
 
 #include "engine/random.hpp"
+#include "engine/time_step_rule.hpp"
 
 #include <gtest/gtest.h>
 
@@ -44,8 +45,35 @@ void expect_stopped_with_diagnosis(SimulationSettings settings) {
   }
 }
 
-TEST(Health, FiveTimesTheCriticalStepIsStoppedHooke) { expect_stopped_with_diagnosis(hooke_settings()); }
-TEST(Health, FiveTimesTheCriticalStepIsStoppedHertz) { expect_stopped_with_diagnosis(hertz_settings()); }
+SimulationSettings with_integrator(SimulationSettings s, Integrator integrator) {
+  s.integrator = integrator;
+  return s;
+}
+
+// One failing dt per method (integrator and law): the health check stops each with its diagnosis.
+TEST(Health, FiveTimesTheCriticalStepIsStoppedHookeVerlet) { expect_stopped_with_diagnosis(hooke_settings()); }
+TEST(Health, FiveTimesTheCriticalStepIsStoppedHertzVerlet) { expect_stopped_with_diagnosis(hertz_settings()); }
+TEST(Health, FiveTimesTheCriticalStepIsStoppedHookeSymplecticEuler) {
+  expect_stopped_with_diagnosis(with_integrator(hooke_settings(), Integrator::symplectic_euler));
+}
+TEST(Health, FiveTimesTheCriticalStepIsStoppedHertzSymplecticEuler) {
+  expect_stopped_with_diagnosis(with_integrator(hertz_settings(), Integrator::symplectic_euler));
+}
+
+TEST(TimeStepRule, WarnsOutsideTheAccurateRangeAndRefusesBeyondTheFailureLine) {
+  for (const auto& settings : {hooke_settings(), hertz_settings()}) {
+    const double tc = collision_scales(settings.law, settings.pair, 0.5, 0.25, 1.0).collision_time;
+    auto verdict = [&](double fraction) {
+      const TimeStepContext c{fraction * tc, settings.law, collision_scales(settings.law, settings.pair, 0.5, 0.25, 1.0), 1.0};
+      return assess_time_step(c);
+    };
+    EXPECT_EQ(verdict(0.02).verdict, TimeStepVerdict::safe);  // Silbert's t_c/dt = 50
+    EXPECT_EQ(verdict(0.2).verdict, TimeStepVerdict::inaccurate);
+    const auto unstable = verdict(0.5);
+    EXPECT_EQ(unstable.verdict, TimeStepVerdict::unstable);
+    EXPECT_NE(unstable.message.find("failure line"), std::string::npos) << unstable.message;
+  }
+}
 
 TEST(Health, SafeStepRunsClean) {
   Simulation s = settling_column(hooke_settings());
