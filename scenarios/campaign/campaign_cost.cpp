@@ -86,9 +86,10 @@ std::string describe_plan(const Campaign& campaign, const std::vector<std::strin
   out += fmt::format("estimated cost of the {} case{} to run: {:.3g} particle-steps", cost.cases_to_run,
                      cost.cases_to_run == 1 ? "" : "s", cost.particle_steps);
   if (throughput.particle_steps_per_second > 0)
-    out += fmt::format("; at {:.3g} particle-steps/s per case ({}), {} at a time with {} thread{} each: about {}",
-                       throughput.particle_steps_per_second, throughput.how, jobs, threads, threads == 1 ? "" : "s",
-                       human_duration(cost.seconds));
+    out += fmt::format("; at {:.3g} particle-steps/s per case ({}), {} with {} thread{} each: about {}",
+                       throughput.particle_steps_per_second, throughput.how,
+                       jobs > 0 ? fmt::format("{} at a time", jobs) : std::string("as a job array, every case at once"),
+                       threads, threads == 1 ? "" : "s", human_duration(cost.seconds));
   return out + "\n";
 }
 

@@ -22,7 +22,7 @@ CostEstimate estimate_cost(const Campaign& campaign, const std::vector<bool>& to
                            int jobs);
 
 // The plan as printed before anything runs: one line per case (parameters, packing, particle-steps,
-// time), then the totals and how the throughput was measured.
+// time), then the totals and how the throughput was measured. jobs = 0: a Slurm array, all at once.
 std::string describe_plan(const Campaign& campaign, const std::vector<std::string>& states, const CostEstimate& cost,
                           const Throughput& throughput, int jobs, int threads);
 

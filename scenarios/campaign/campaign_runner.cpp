@@ -164,7 +164,8 @@ class Runner {
       status_[k] = "interrupted";
       spdlog::warn("sweep: case {} stopped with a checkpoint after {}", ended.id, human_duration(ended.seconds));
     } else if (ended.exit_code == 3) {
-      status_[k] = "failed: " + case_manifest_status(ended.id);
+      const std::string reason = case_manifest_status(ended.id);  // "failed: physics failure at ..."
+      status_[k] = starts_with(reason, "failed") ? reason : "failed: physics failure (see " + log + ")";
       spdlog::error("sweep: case {} failed (physics failure; see {}): {}", ended.id, log, status_[k]);
     } else if (ended.exit_code >= 0) {
       status_[k] = "failed: sfrdem run exited with status " + std::to_string(ended.exit_code) + " (see " + log + ")";

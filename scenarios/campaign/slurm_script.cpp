@@ -57,7 +57,12 @@ std::string sweep_script(const Campaign& campaign, const std::string& root, cons
   out += fmt::format("#SBATCH --array=0-{}\n", first_wave - 1);
   out += "#SBATCH --ntasks=1\n";
   out += fmt::format("#SBATCH --cpus-per-task={}\n", s.threads);
-  if (s.case_seconds > 0) out += fmt::format("#SBATCH --time={}\n", slurm_time(s.case_seconds));
+  if (s.case_seconds > 0) {
+    out += "# --time: 1.5 times the longest case's estimate at the throughput measured where this was written, plus\n"
+           "# 10 minutes; adjust it for the cluster's nodes (a case cut off at the limit checkpoints and continues\n"
+           "# when submitted again).\n";
+    out += fmt::format("#SBATCH --time={}\n", slurm_time(s.case_seconds));
+  }
   out += fmt::format("#SBATCH --chdir={}\n", root);
   out += "#SBATCH --output=logs/slurm-%A_%a.out\n\n";
   out += "set -euo pipefail\n";

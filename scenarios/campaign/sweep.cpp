@@ -97,7 +97,7 @@ int run_sweep(const SweepOptions& o) {
 
   const Throughput throughput = throughput_for(o, campaign, layout, threads);
   const CostEstimate cost = estimate_cost(campaign, to_run, throughput, o.slurm_dir.empty() ? jobs : 1 << 20);
-  std::cout << describe_plan(campaign, states, cost, throughput, o.slurm_dir.empty() ? jobs : 1, threads);
+  std::cout << describe_plan(campaign, states, cost, throughput, o.slurm_dir.empty() ? jobs : 0, threads);
   if (o.slurm_dir.empty() && jobs * threads > hardware)
     spdlog::warn("sweep: {} cases at once with {} thread{} each is more than the {} hardware threads: they will share "
                  "cores and run slower than estimated",

@@ -1,0 +1,120 @@
+// A whole campaign through `sfrdem sweep`: two cases sharing one packing run, the sweep is interrupted
+// by SIGINT while the second runs (forwarded, so the case checkpoints), the same command resumes it
+// without touching the finished case, and campaign.json and report.md gather both. A failing case is
+// reported, blocks the case that needs its packing, and is not retried unless asked.
+#include "campaign_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+
+namespace sfrdem::testing {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+TEST(CampaignEndToEnd, RunsIsInterruptedResumesAndAggregates) {
+  const std::string dir = fresh_folder("campaign-run");
+  // The second case drains long enough to be caught running.
+  const json campaign = {{"campaign", "quick"},
+                         {"base", quick_silo()},
+                         {"cases", json::parse(R"([{"name": "short"},
+                             {"name": "long", "drain.friction": 0.5, "drain.duration": 20,
+                              "measure.window_end": 20}])")}};
+  const std::string file = write_json_file(dir, "quick.json", campaign);
+  const std::string out = dir + "/results";
+  const std::vector<std::string> sweep{"sweep", file, "--out", out, "--jobs", "2", "--threads", "1", "--throughput", "1e7"};
+
+  const pid_t first = start_sfrdem(sweep, dir + "/first.log");
+  const std::string long_case = out + "/cases/long";
+  // The long case starts only once the short one, which makes their packing, has finished.
+  ASSERT_TRUE(wait_until([&] { return fs::exists(long_case + "/checkpoint.bin"); }, 120)) << read_text(dir + "/first.log");
+  const json short_manifest = read_json(out + "/cases/short/manifest.json");
+  EXPECT_EQ(short_manifest["status"], "finished");
+  ::kill(first, SIGINT);
+  EXPECT_EQ(wait_for_exit(first), 130) << read_text(dir + "/first.log");
+
+  const json interrupted = read_json(long_case + "/manifest.json");
+  EXPECT_EQ(interrupted["status"].get<std::string>().rfind("interrupted", 0), 0u) << interrupted["status"];
+  EXPECT_EQ(interrupted["inputs"]["packing"]["method"], "file");
+  const json stopped = read_json(out + "/campaign_manifest.json");
+  EXPECT_EQ(stopped["status"].get<std::string>().rfind("interrupted", 0), 0u);
+  EXPECT_EQ(stopped["cases"][0]["status"], "finished");
+  EXPECT_EQ(stopped["cases"][1]["status"], "interrupted");
+  EXPECT_EQ(stopped["cases"][1]["packing_from"], "short");
+  EXPECT_EQ(stopped["shared_packings"][0]["made_by"], "short");
+  EXPECT_FALSE(fs::exists(out + "/campaign.json"));  // the report waits for every case
+
+  const std::string short_before = read_text(out + "/cases/short/manifest.json");
+  const auto short_time = fs::last_write_time(out + "/cases/short/manifest.json");
+  const auto resumed = run_sfrdem(sweep);
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("starting case long"), std::string::npos) << resumed.output;
+  EXPECT_NE(resumed.output.find("resuming from its checkpoint"), std::string::npos) << resumed.output;
+  EXPECT_EQ(resumed.output.find("starting case short"), std::string::npos) << resumed.output;
+  EXPECT_TRUE(read_text(out + "/cases/short/manifest.json") == short_before);
+  EXPECT_TRUE(fs::last_write_time(out + "/cases/short/manifest.json") == short_time);
+  const json long_manifest = read_json(long_case + "/manifest.json");
+  EXPECT_EQ(long_manifest["status"], "finished");
+  EXPECT_EQ(long_manifest["resumed"].size(), 1u);
+
+  const json results = read_json(out + "/campaign.json");
+  ASSERT_EQ(results["cases"].size(), 2u);
+  for (const auto& c : results["cases"]) {
+    EXPECT_EQ(c["status"], "finished") << c["id"];
+    EXPECT_TRUE(c["metrics"]["width2_slope"]["dem"].is_number()) << c["id"];
+    EXPECT_TRUE(c["metrics"]["width2_slope"]["dem_uncertainty"].is_number()) << c["id"];
+    EXPECT_TRUE(c["metrics"]["flow_rate"]["rate"].is_number()) << c["id"];
+  }
+  EXPECT_EQ(results["cases"][1]["parameters"]["drain.friction"], 0.5);
+  const std::string report = read_text(out + "/report.md");
+  EXPECT_NE(report.find("| short |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| long |"), std::string::npos) << report;
+  EXPECT_EQ(read_json(out + "/campaign_manifest.json")["status"], "finished");
+
+  // Run once more: nothing left to do.
+  const auto again = run_sfrdem(sweep);
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output.find("starting case"), std::string::npos) << again.output;
+}
+
+TEST(CampaignEndToEnd, AFailedCaseIsReportedBlocksItsPackingUsersAndIsRetriedOnlyWhenAsked) {
+  const std::string dir = fresh_folder("campaign-failure");
+  // An overlap limit no contact can keep: a physics failure at the first collisions.
+  const json campaign = {{"campaign", "failing"},
+                         {"base", quick_silo()},
+                         {"cases", json::parse(R"([{"name": "stable"},
+                             {"name": "unstable", "health.max_overlap": 1e-9},
+                             {"name": "after", "health.max_overlap": 1e-9, "drain.friction": 0.5}])")}};
+  const std::string file = write_json_file(dir, "failing.json", campaign);
+  const std::string out = dir + "/results";
+  const std::vector<std::string> sweep{"sweep", file, "--out", out, "--throughput", "1e7"};
+  const auto first = run_sfrdem(sweep);
+  EXPECT_EQ(first.exit_code, 3) << first.output;
+  EXPECT_NE(first.output.find("case unstable failed (physics failure"), std::string::npos) << first.output;
+  const json m = read_json(out + "/campaign_manifest.json");
+  EXPECT_EQ(m["cases"][0]["status"], "finished");
+  EXPECT_EQ(m["cases"][1]["status"].get<std::string>().rfind("failed: physics failure", 0), 0u) << m["cases"][1];
+  EXPECT_EQ(m["cases"][2]["status"].get<std::string>().rfind("blocked", 0), 0u) << m["cases"][2];
+  EXPECT_FALSE(fs::exists(out + "/cases/after"));
+  // The report is written with what finished.
+  EXPECT_EQ(read_json(out + "/campaign.json")["cases"][0]["status"], "finished");
+
+  const auto unstable_time = fs::last_write_time(out + "/cases/unstable/manifest.json");
+  const auto second = run_sfrdem(sweep);
+  EXPECT_EQ(second.exit_code, 3) << second.output;
+  EXPECT_EQ(second.output.find("starting case"), std::string::npos) << second.output;
+  EXPECT_TRUE(fs::last_write_time(out + "/cases/unstable/manifest.json") == unstable_time);
+
+  auto retry = sweep;
+  retry.push_back("--retry-failed");
+  const auto third = run_sfrdem(retry);
+  EXPECT_EQ(third.exit_code, 3) << third.output;
+  EXPECT_NE(third.output.find("starting case unstable"), std::string::npos) << third.output;
+  EXPECT_EQ(third.output.find("starting case stable"), std::string::npos) << third.output;
+}
+
+}  // namespace
+}  // namespace sfrdem::testing
