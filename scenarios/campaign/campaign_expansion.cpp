@@ -158,6 +158,8 @@ std::vector<CampaignCase> combine(const Context& c) {
       }
     points = std::move(next);
   }
+  // A key the scene lacks is reported at the key, before its values.
+  for (const auto& axis : c.spec.vary) checked(c, {{axis.key, axis.values.front().value, quoted_key("vary", axis.key)}});
   for (auto& point : points) point = checked(c, point);
   for (auto& entry : entries) {
     entry.settings = checked(c, entry.settings);

@@ -90,7 +90,11 @@ void couette_cases(std::ostringstream& md, const json& results, const std::vecto
         "blocks; SFR with the case's Ls and phi (chosen, not fitted).\n\n";
 }
 
-void friction_table(std::ostringstream& md, const json& results) {
+void friction_table(std::ostringstream& md, const json& results, const Campaign& campaign) {
+  auto mu_of = [&](const json& kase) {
+    const CampaignCase* c = campaign.find(kase["id"].get<std::string>());
+    return c ? c->scene["contact"]["mu"].get<double>() : NAN;
+  };
   md << "## Half-width against friction (thesis Table 6.1)\n\n";
   for (const auto& cell : results["sfr_reference"]) {
     md << fmt::format("Cell r_in = {} d, r_out = {} d; b fitted to {} over {} < r < {} d with {} d bins.\n\n",
@@ -100,9 +104,7 @@ void friction_table(std::ostringstream& md, const json& results) {
     std::vector<json> cases;
     for (const auto& c : results["cases"])
       if (std::find(cell["cases"].begin(), cell["cases"].end(), c["id"]) != cell["cases"].end()) cases.push_back(c);
-    std::sort(cases.begin(), cases.end(), [](const json& a, const json& b) {
-      return number(a, "/metrics/cell/mu") < number(b, "/metrics/cell/mu");
-    });
+    std::stable_sort(cases.begin(), cases.end(), [&](const json& a, const json& b) { return mu_of(a) < mu_of(b); });
     std::vector<json> rows3, rows4;
     for (const auto& r : cell["rows"]) (r["Ls"].get<double>() == 3.0 ? rows3 : rows4).push_back(r);
     md << "| mu_c | case | b DEM (d) | | phi (deg) | SFR Ls = 3 d, H1 | Ls = 3 d, H2 | Ls = 4 d, H1 | Ls = 4 d, H2 |\n";
@@ -111,8 +113,7 @@ void friction_table(std::ostringstream& md, const json& results) {
     for (std::size_t k = 0; k < n; ++k) {
       if (k < cases.size()) {
         const json& c = cases[k];
-        const double mu = number(c, "/metrics/cell/mu");
-        md << "| " << (std::isfinite(mu) ? value(mu) : value_text(c["parameters"].value("contact.mu", json("?")))) << " | "
+        md << "| " << value(mu_of(c)) << " | "
            << c["id"].get<std::string>() << " | " << pm(number(c, "/metrics/half_width_dem"), number(c, "/metrics/half_width_dem_uncertainty")) << " |";
       } else {
         md << "| | | |";
@@ -193,7 +194,7 @@ json write_campaign_report(const Campaign& campaign, const CampaignLayout& layou
   if (campaign.type->name == "couette") {
     couette_cases(md, results, campaign.varied_keys);
     if (has(s, "friction")) {
-      friction_table(md, results);
+      friction_table(md, results, campaign);
       figure(md, layout, "half_width_friction.png", "half-width against mu_c, with the SFR values");
     }
     md << "## Profiles\n\n";

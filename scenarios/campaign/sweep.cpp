@@ -1,5 +1,6 @@
 #include "scenarios/campaign/sweep.hpp"
 
+#include "io/config.hpp"
 #include "io/config_error.hpp"
 #include "scenarios/campaign/campaign_cost.hpp"
 #include "scenarios/campaign/campaign_expansion.hpp"
@@ -72,6 +73,12 @@ int run_sweep(const SweepOptions& o) {
                            : !o.out.empty()     ? o.out
                                                 : (fs::path("results") / fs::path(o.campaign_file).stem()).string();
   const CampaignLayout layout{root};
+  if (fs::exists(layout.manifest_file())) {
+    const json previous = io::read_json_file(layout.manifest_file());
+    if (previous.value("campaign", "") != campaign.spec.name)
+      throw io::ConfigError(root, "", "holds campaign '" + previous.value("campaign", "") + "', not '" +
+                                          campaign.spec.name + "': use another --out");
+  }
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = std::max(1, o.jobs);
   const int threads = o.threads > 0 ? o.threads : std::max(1, hardware / jobs);

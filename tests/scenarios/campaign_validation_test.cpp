@@ -101,5 +101,26 @@ TEST(CampaignValidation, SyntaxErrorsGiveTheLine) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/results"));
 }
 
+TEST(CampaignValidation, AFolderHoldingOtherRunsIsRefused) {
+  const std::string dir = fresh_folder("campaign-refused-folder");
+  json campaign = json::parse(R"({"campaign": "t", "vary": {"contact.mu": [0.3, 0.5]}})");
+  campaign["base"] = quick_silo();
+  const std::string file = write_json_file(dir, "t.json", campaign);
+  const std::string out = dir + "/results";
+  // A case folder run from other inputs (the campaign was edited since): never mixed, never rerun.
+  write_json_file(out + "/cases/mu-0.3", "manifest.json", {{"status", "finished"}, {"inputs", quick_silo()}});
+  auto result = run_sfrdem({"sweep", file, "--out", out, "--throughput", "1e7"});
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("holds a run of case 'mu-0.3' with other inputs"), std::string::npos) << result.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/scenes"));
+  // Another campaign's folder.
+  std::filesystem::remove_all(out);
+  write_json_file(out, "campaign_manifest.json", {{"campaign", "another"}});
+  result = run_sfrdem({"sweep", file, "--out", out, "--throughput", "1e7"});
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("holds campaign 'another', not 't'"), std::string::npos) << result.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/scenes"));
+}
+
 }  // namespace
 }  // namespace sfrdem::testing
