@@ -108,12 +108,11 @@ fi
 std::string submit_script(const Campaign& campaign, const std::string& root, const SlurmSettings& s,
                           std::size_t second_wave) {
   std::string out = "#!/bin/bash\n";
-  out += fmt::format("# Submits campaign '{}': the cases that make their own packing as one job array{}, then a job\n"
-                     "# that gathers campaign.json and report.md once every case has ended.\n",
-                     campaign.spec.name,
-                     second_wave ? ", the cases that start from another's packing as a second array once the\n"
-                                   "# first has succeeded (--dependency=afterok)"
-                                 : "");
+  out += fmt::format("# Submits campaign '{}': the cases that make their own packing as one job array,\n", campaign.spec.name);
+  if (second_wave)
+    out += "# the cases that start from another's packing as a second array once every task of the first has\n"
+           "# succeeded (--dependency=afterok),\n";
+  out += "# and a last job that gathers campaign.json and report.md once every case has ended.\n";
   out += "set -euo pipefail\n";
   out += fmt::format("cd {}\n", quoted(root));
   out += fmt::format("SFRDEM=${{SFRDEM:-{}}}\n", quoted(s.program));

@@ -38,7 +38,9 @@ const char* state_name(CaseState s) {
   }
 }
 
-// One sweep per folder at a time: two would start the same cases twice.
+// One sweep per folder at a time: two would start the same cases twice. The lock's descriptor is
+// inherited by the cases on purpose (no O_CLOEXEC), so that a sweep killed outright keeps the folder
+// locked until its orphaned cases have ended.
 class FolderLock {
  public:
   explicit FolderLock(const std::string& root) {
