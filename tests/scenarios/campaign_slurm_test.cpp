@@ -77,14 +77,12 @@ TEST(CampaignSlurm, WithoutSharingThereIsOneArray) {
 
 TEST(CampaignSlurmEndToEnd, AnArrayTaskRunsItsCaseOnceAndTheReportGathersIt) {
   const auto e = emit("campaign-slurm-task", json::parse(R"({"vary": {"contact.mu": [0.4, 0.6]}})"));
-  ::setenv("SLURM_ARRAY_TASK_ID", "1", 1);
-  ::setenv("SFRDEM", SFRDEM_BINARY, 1);
-  const auto task = run_program("/bin/bash", {e.dir + "/sweep.slurm", "cases.txt"});
+  const std::vector<std::string> task_environment{"SLURM_ARRAY_TASK_ID=1", std::string("SFRDEM=") + SFRDEM_BINARY};
+  const auto task = run_program("/bin/bash", {e.dir + "/sweep.slurm", "cases.txt"}, task_environment);
   EXPECT_EQ(task.exit_code, 0) << task.output;
   EXPECT_EQ(read_json(e.dir + "/cases/mu-0.6/manifest.json")["status"], "finished");
   EXPECT_FALSE(fs::exists(e.dir + "/cases/mu-0.4"));
-  const auto again = run_program("/bin/bash", {e.dir + "/sweep.slurm", "cases.txt"});
-  ::unsetenv("SLURM_ARRAY_TASK_ID");
+  const auto again = run_program("/bin/bash", {e.dir + "/sweep.slurm", "cases.txt"}, task_environment);
   EXPECT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NE(again.output.find("case mu-0.6 has finished already"), std::string::npos) << again.output;
   // The report job: one finished case, one not started.

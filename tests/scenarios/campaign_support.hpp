@@ -45,11 +45,18 @@ inline std::string write_json_file(const std::string& dir, const std::string& na
   return path;
 }
 
-// The plots need python3 and take a second per run; the campaign tests check the tables instead.
-inline void skip_plots() { ::setenv("SFRDEM_SCRIPTS", "/nonexistent-sfrdem-scripts", 1); }
-
-inline pid_t start_program(const std::string& program, const std::vector<std::string>& args, const std::string& log) {
-  skip_plots();
+// Starts `program args...` with its output in `log`, and this process's environment with `extra`
+// ("NAME=value") added. The plots need python3 and take a second per run, so the campaign tests leave
+// them out (SFRDEM_SCRIPTS pointing nowhere) and check the tables; only the child sees that.
+inline pid_t start_program(const std::string& program, const std::vector<std::string>& args, const std::string& log,
+                           const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> environment{"SFRDEM_SCRIPTS=/nonexistent-sfrdem-scripts"};
+  environment.insert(environment.end(), extra.begin(), extra.end());
+  std::vector<char*> envp;
+  for (auto& e : environment) envp.push_back(e.data());
+  for (char** e = environ; *e; ++e)
+    if (std::string(*e).rfind("SFRDEM_SCRIPTS=", 0) != 0) envp.push_back(*e);
+  envp.push_back(nullptr);
   std::vector<std::string> words{program};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -60,7 +67,7 @@ inline pid_t start_program(const std::string& program, const std::vector<std::st
   posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&files, 1, 2);
   pid_t pid = 0;
-  const int error = posix_spawn(&pid, program.c_str(), &files, nullptr, argv.data(), environ);
+  const int error = posix_spawn(&pid, program.c_str(), &files, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&files);
   EXPECT_EQ(error, 0) << "cannot start " << program;
   return pid;
@@ -82,10 +89,11 @@ struct ProgramResult {
   std::string output;  // stdout and stderr together
 };
 
-inline ProgramResult run_program(const std::string& program, const std::vector<std::string>& args) {
+inline ProgramResult run_program(const std::string& program, const std::vector<std::string>& args,
+                                 const std::vector<std::string>& extra_environment = {}) {
   const std::string log =
       (std::filesystem::temp_directory_path() / ("sfrdem-campaign-test-" + std::to_string(::getpid()) + ".log")).string();
-  const int code = wait_for_exit(start_program(program, args, log));
+  const int code = wait_for_exit(start_program(program, args, log, extra_environment));
   ProgramResult r{code, read_text(log)};
   std::filesystem::remove(log);
   return r;
