@@ -1,5 +1,7 @@
 #include "io/config.hpp"
 
+#include "io/json_path.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -35,26 +37,12 @@ json read_json_file(const std::string& path) {
 }
 
 const nlohmann::json& Config::at(const std::string& path) const {
-  const nlohmann::json* node = &root_;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = path.find('.', start);
-    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!node->is_object() || !node->contains(part)) throw ConfigError(file_, path, "missing (internal: key not declared)");
-    node = &(*node)[part];
-    if (dot == std::string::npos) return *node;
-    start = dot + 1;
-  }
+  const nlohmann::json* node = find_path(root_, path);
+  if (!node) throw ConfigError(file_, path, "missing (internal: key not declared)");
+  return *node;
 }
 
-bool Config::has(const std::string& path) const {
-  try {
-    at(path);
-    return true;
-  } catch (const ConfigError&) {
-    return false;
-  }
-}
+bool Config::has(const std::string& path) const { return find_path(root_, path) != nullptr; }
 
 bool Config::is_null(const std::string& path) const { return at(path).is_null(); }
 double Config::number(const std::string& path) const { return at(path).get<double>(); }

@@ -1,6 +1,7 @@
 #include "io/schema.hpp"
 
 #include "io/config_error.hpp"
+#include "io/json_path.hpp"
 
 #include <cmath>
 #include <functional>
@@ -35,21 +36,6 @@ std::string Range::describe() const {
 namespace {
 std::string join_path(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
-}
-void set_path(json& root, const std::string& path, const json& value) {
-  json* node = &root;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = path.find('.', start);
-    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (dot == std::string::npos) {
-      (*node)[part] = value;
-      return;
-    }
-    if (!node->contains(part) || !(*node)[part].is_object()) (*node)[part] = json::object();
-    node = &(*node)[part];
-    start = dot + 1;
-  }
 }
 const char* type_name(KeyType t) {
   switch (t) {

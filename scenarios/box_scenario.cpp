@@ -136,6 +136,7 @@ const ScenarioRegistration registration{{
       }
       return n * static_cast<double>(config.integer("run.steps"));
     },
+    {},
 }};
 
 }  // namespace

@@ -38,6 +38,8 @@ struct ScenarioType {
   std::function<std::unique_ptr<Scenario>(const io::Config&)> make;
   // Particle-steps the whole run will take (for cost estimates of campaigns), from the configuration.
   std::function<double(const io::Config&)> estimate_particle_steps;
+  // Key prefixes read only after the packing is made: cases differing only there share a packing.
+  std::vector<std::string> post_packing_keys;
 };
 
 class ScenarioRegistry {

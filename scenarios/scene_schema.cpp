@@ -17,7 +17,7 @@ io::Schema packing_schema(double pour_rate, double pour_z, double settle_time) {
   s.number("packing.pour.interval", 0.02, "tau", Range::positive(), "pour: time between insertion events");
   s.number("packing.settle_time", settle_time, "tau", Range::non_negative(),
            "pour: settling after the last insertion (the thesis's value by default)");
-  s.number("packing.generate.fraction", 0.3, "", Range::left_open(0.0, 0.35),
+  s.number("packing.generate.fraction", 0.3, "", {0.0, 0.35, true, true},
            "generate: packing fraction of the loose random fill");
   s.number("packing.settle_ke", 1e-6, "m d^2/tau^2", Range::positive(),
            "generate and file: settle until the kinetic energy per particle is below this");

@@ -1,6 +1,7 @@
 #include "scenarios/campaign/campaign_expansion.hpp"
 
 #include "io/config_error.hpp"
+#include "io/json_path.hpp"
 #include "scenarios/campaign/case_naming.hpp"
 #include "scenarios/campaign/packing_sharing.hpp"
 
@@ -31,33 +32,11 @@ long long seed_from_id(const std::string& id) {
 }
 
 json scene_value(const json& scene, const std::string& key) {
-  const json* node = &scene;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!node->is_object() || !node->contains(part)) return nullptr;
-    node = &(*node)[part];
-    if (dot == std::string::npos) return *node;
-    start = dot + 1;
-  }
+  const json* value = io::find_path(scene, key);
+  return value ? *value : json();
 }
 
-void set_scene_value(json& scene, const std::string& key, const json& value) {
-  json* node = &scene;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (dot == std::string::npos) {
-      (*node)[part] = value;
-      return;
-    }
-    if (!node->contains(part) || !(*node)[part].is_object()) (*node)[part] = json::object();
-    node = &(*node)[part];
-    start = dot + 1;
-  }
-}
+void set_scene_value(json& scene, const std::string& key, const json& value) { io::set_path(scene, key, value); }
 
 namespace {
 

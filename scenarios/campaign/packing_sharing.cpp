@@ -1,5 +1,7 @@
 #include "scenarios/campaign/packing_sharing.hpp"
 
+#include "scenarios/scenario.hpp"
+
 #include <map>
 
 namespace sfrdem::scenarios::campaign {
@@ -7,9 +9,8 @@ namespace sfrdem::scenarios::campaign {
 using nlohmann::json;
 
 std::vector<std::string> post_packing_prefixes(const std::string& scenario) {
-  if (scenario == "couette") return {"shear.", "measure.", "sfr.", "output."};
-  if (scenario == "silo") return {"drain.", "measure.", "sfr.", "output."};
-  return {};
+  const ScenarioType* type = ScenarioRegistry::find(scenario);
+  return type ? type->post_packing_keys : std::vector<std::string>{};
 }
 
 std::string shared_packing_file(const std::string& producer_id) { return "../cases/" + producer_id + "/packing.dump"; }

@@ -98,9 +98,10 @@ class CouetteScenario : public ChapterScene {
     fit_hi_ = or_default(c, "measure.fit_hi", std::min(r_in_ + 18.0, r_out_ - 2.0));
     if (!(fit_lo_ > r_in_ && fit_hi_ < r_out_ && fit_lo_ < fit_hi_))
       c.error("measure.fit_lo", "the fit window must lie inside the gap r_in < r < r_out");
-    generated_ = c.text("packing.method") != "pour";
+    generated_ = c.text("packing.method") == "generate";
     // A wedge cannot hold the axis (a particle there would meet its own image), so in a wedge the
-    // core is left out from the start, behind the inner wall, as a generated packing does anyway.
+    // core is left out from the start, behind the inner wall, as a generated packing does anyway. A
+    // packing read from a file brings its own core, or lack of one; the wall comes at the carving.
     core_excluded_ = generated_ || wedge_ < 2.0 * M_PI - 1e-12;
     profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(0.0));
   }
@@ -152,6 +153,8 @@ class CouetteScenario : public ChapterScene {
   }
 
  public:
+  double core() const { return r_in_ - band_; }
+  double rim() const { return r_out_ + frozen_; }
   std::uint64_t particle_count() const override {
     // The thesis's number per unit floor area, over the region filled.
     const double full = M_PI * container_ * container_;
@@ -344,8 +347,14 @@ const ScenarioRegistration registration{{
       const CouetteScenario scene(c);
       const double n = static_cast<double>(scene.particle_count()), dt = c.number("time.dt");
       const double shear = c.is_null("shear.duration") ? 11.0 / c.number("shear.angular_velocity") : c.number("shear.duration");
-      return (packing_tau(c, n, scene.fill_region().base_area()) + shear) * n / dt;
+      // After the carving only r_in - band < r < r_out + frozen is left.
+      const FillRegion filled = scene.fill_region();
+      const double kept_share = std::min(1.0, (std::pow(scene.rim(), 2) - std::pow(scene.core(), 2)) /
+                                                  (filled.r_hi * filled.r_hi - filled.r_lo * filled.r_lo));
+      const double fill = c.text("packing.method") == "pour" ? 0.5 * n / c.number("packing.pour.rate") : 0.0;
+      return ((packing_tau(c, n, filled.base_area()) - fill) + 0.5 * fill + kept_share * shear) * n / dt;
     },
+    {"shear.", "measure.", "sfr.", "output."},
 }};
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "io/engine_config.hpp"
 #include "io/snapshot_file.hpp"
 #include "scenarios/chapter_scene.hpp"
+#include "scenarios/packing/sphere_placer.hpp"
 #include "scenarios/comparison/run_report.hpp"
 #include "scenarios/comparison/sfr_settings.hpp"
 #include "scenarios/comparison/silo_comparison.hpp"
@@ -215,21 +216,33 @@ class SiloScenario : public ChapterScene {
       return out;
     });
     if (!reinsert || fallen == 0) return;
-    // Back on top of the bed, at rest, in a slab above the highest particle.
+    // Back at rest in a slab just above the bed's surface: the highest particle moving slower than
+    // 1 d/tau (falling reinserted ones are faster and would lift the slab for ever), clear of
+    // everything already there and of each other.
+    const double d = config().number("particles.diameter");
     double top = 0.0;
-    for (const Vec3& x : p.x) top = std::max(top, x.z());
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.v[i].squaredNorm() < 1.0) top = std::max(top, p.x[i].z());
     FillRegion slab = fill_region();
     slab.z_lo = top + 1.0;
-    slab.z_hi = top + 3.0;
-    const double d = config().number("particles.diameter");
-    for (std::uint64_t k = 0; k < fallen; ++k) {
-      ParticleState q;
-      q.x = slab.random_point(reinsert_random_, 0.5 * d);
-      q.radius = 0.5 * d;
-      q.mass = config().number("particles.density") * M_PI / 6.0 * d * d * d;
-      sim.insert(q);
-      ++reinserted_;
-    }
+    slab.z_hi = top + 4.0;
+    SpherePlacer placer(d);
+    placer.set_periodic_y(0.0, depth_);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.x[i].z() > slab.z_lo - d) placer.add(p.x[i]);
+    for (std::uint64_t k = 0; k < fallen; ++k)
+      for (int attempt = 0; attempt < 100; ++attempt) {
+        const Vec3 x = slab.random_point(reinsert_random_, 0.5 * d);
+        if (!placer.free_at(x)) continue;
+        placer.add(x);
+        ParticleState q;
+        q.x = x;
+        q.radius = 0.5 * d;
+        q.mass = config().number("particles.density") * M_PI / 6.0 * d * d * d;
+        sim.insert(q);
+        ++reinserted_;
+        break;
+      }
   }
 
   double half_width_, depth_, orifice_;
@@ -351,9 +364,12 @@ const ScenarioRegistration registration{{
     [](const io::Config& config) { return std::make_unique<SiloScenario>(config); },
     [](const io::Config& c) {
       const double n = static_cast<double>(c.integer("particles.count")), dt = c.number("time.dt");
-      return (packing_tau(c, n, 2.0 * c.number("geometry.half_width") * c.number("geometry.depth")) +
-              0.9 * c.number("drain.duration")) * n / dt;  // about a tenth drains out by the end
+      // A pour holds half the particles on average; about a tenth drains out by the end of the drain.
+      const double fill = c.text("packing.method") == "pour" ? 0.5 * n / c.number("packing.pour.rate") : 0.0;
+      return (packing_tau(c, n, 2.0 * c.number("geometry.half_width") * c.number("geometry.depth")) - fill) * n / dt +
+             fill * 0.5 * n / dt + 0.9 * c.number("drain.duration") * n / dt;
     },
+    {"drain.", "measure.", "sfr.", "output."},
 }};
 
 }  // namespace
