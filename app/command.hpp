@@ -3,6 +3,7 @@
 // CommandRegistration, so main.cpp never lists them.
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -22,5 +23,12 @@ struct CommandRegistration {
     registered_commands().push_back({std::move(name), std::move(add_to)});
   }
 };
+
+// This very program, for commands that run their cases as `sfrdem run` subprocesses.
+inline std::string this_program() {
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::string("sfrdem") : self.string();
+}
 
 }  // namespace sfrdem::app

@@ -1,12 +1,15 @@
 // sfrdem study stability [--out DIR]: the stability map of every integrator and contact law.
+// sfrdem study speed-accuracy FILE [--full] [--jobs N] ...: a scene's variants charted error against cost.
 #include "app/command.hpp"
 #include "io/atomic_file.hpp"
 #include "io/results_folder.hpp"
 #include "scenarios/comparison/run_report.hpp"
+#include "scenarios/studies/speed_accuracy.hpp"
 #include "scenarios/studies/stability_map.hpp"
 
 #include <spdlog/spdlog.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -64,6 +67,30 @@ const CommandRegistration registration{"study", [](CLI::App& program) {
   stability->add_option("--threads", args->threads, "worker threads")->check(CLI::Range(1, 1024));
   stability->add_flag("--force", args->force, "overwrite a results folder that holds earlier results");
   stability->callback([args] { run_stability(*args); });
+
+  auto o = std::make_shared<scenarios::SpeedAccuracyOptions>();
+  auto* speed = study->add_subcommand(
+      "speed-accuracy",
+      "run a scene's variants (time step, stiffness, law, integrator, wedge, width, packing, skin...) and chart each "
+      "one's error against the reference versus its cost");
+  speed->add_option("file", o->study_file, "study JSON file (studies/couette.json, studies/silo.json)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  speed->add_option("--out", o->out, "study folder (default results/<study name>)");
+  speed->add_flag("--full", o->full, "add the study's full_variants to the reduced default grid");
+  speed->add_option("--jobs", o->jobs, "variants run at once")->check(CLI::Range(1, 1024));
+  speed->add_option("--threads", o->threads, "threads per variant (default: hardware threads / jobs)")
+      ->check(CLI::Range(1, 1024));
+  speed->add_flag("--dry-run", o->dry_run, "check every variant and print the plan and its cost; write nothing");
+  speed->add_flag("--report-only", o->report_only, "judge the finished variants and redraw the charts; run nothing");
+  speed->add_flag("--retry-failed", o->retry_failed, "run again the variants that failed before");
+  speed->add_option("--throughput", o->throughput, "particle-steps/s per variant for the cost estimate")
+      ->check(CLI::PositiveNumber);
+  speed->callback([o] {
+    o->program = this_program();
+    const int status = scenarios::run_speed_accuracy(*o);
+    if (status != 0) std::exit(status);
+  });
 }};
 
 }  // namespace

@@ -4,18 +4,10 @@
 #include "scenarios/campaign/sweep.hpp"
 
 #include <cstdlib>
-#include <filesystem>
 #include <memory>
 
 namespace sfrdem::app {
 namespace {
-
-// The cases run with this very program.
-std::string this_program() {
-  std::error_code error;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
-  return error ? std::string("sfrdem") : self.string();
-}
 
 const CommandRegistration registration{"sweep", [](CLI::App& program) {
   auto o = std::make_shared<scenarios::campaign::SweepOptions>();

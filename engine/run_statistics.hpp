@@ -9,6 +9,9 @@ struct RunStatistics {
   std::uint64_t particle_steps = 0;
   std::uint64_t rebuilds = 0;
   double wall_seconds = 0.0;          // inside step(), including rebuilds
+  // CPU time of the whole process (every thread) spent inside step(): the cost that other processes
+  // sharing the cores do not inflate, as they inflate wall time.
+  double cpu_seconds = 0.0;
   double rebuild_seconds = 0.0;
   double integrate_seconds = 0.0;     // the first half of the step (kick, drift, clearing forces)
   double force_seconds = 0.0;         // pairs, walls, gravity and the second half kick

@@ -6,8 +6,19 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <time.h>
 
 namespace sfrdem {
+
+namespace {
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+}  // namespace
 
 Integrator parse_integrator(const std::string& name) {
   if (name == "velocity_verlet") return Integrator::velocity_verlet;
@@ -165,6 +176,7 @@ void Simulation::run(std::uint64_t steps) {
 void Simulation::step() {
   if (!initialised_) initialise();
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = process_cpu_seconds();
   initial_integrate();
   const auto t_integrated = std::chrono::steady_clock::now();
   stats_.integrate_seconds += std::chrono::duration<double>(t_integrated - t0).count();
@@ -182,6 +194,7 @@ void Simulation::step() {
   ++stats_.steps;
   stats_.particle_steps += particles_.size();
   stats_.wall_seconds += std::chrono::duration<double>(t1 - t0).count();
+  stats_.cpu_seconds += process_cpu_seconds() - cpu0;
   monitor_.check(health_, step_, time_, particles_.size(), [this] { return time_step_context(); });
 }
 

@@ -12,7 +12,7 @@ namespace sfrdem {
 
 namespace {
 constexpr char kMagic[8] = {'S', 'F', 'R', 'D', 'E', 'M', 'S', 'T'};
-constexpr std::uint32_t kFormatVersion = 4;
+constexpr std::uint32_t kFormatVersion = 5;
 
 template <class T>
 void put(std::ostream& out, const T& value) {

@@ -1,5 +1,7 @@
 #include "io/json_path.hpp"
 
+#include <cmath>
+
 namespace sfrdem::io {
 
 using nlohmann::json;
@@ -31,6 +33,11 @@ void set_path(json& root, const std::string& path, const json& value) {
     node = &(*node)[part];
     start = dot + 1;
   }
+}
+
+double number_at(const nlohmann::json& root, const std::string& pointer) {
+  const nlohmann::json::json_pointer p(pointer);
+  return root.contains(p) && root[p].is_number() ? root[p].get<double>() : NAN;
 }
 
 }  // namespace sfrdem::io

@@ -11,4 +11,8 @@ const nlohmann::json* find_path(const nlohmann::json& root, const std::string& p
 // Sets the value, creating (or replacing non-object) intermediate objects.
 void set_path(nlohmann::json& root, const std::string& path, const nlohmann::json& value);
 
+// The number at a JSON pointer ("/cost/wall_seconds"), or NaN when it is missing or not a number (a
+// non-finite number is stored as null): for reading results that may lack a metric.
+double number_at(const nlohmann::json& root, const std::string& pointer);
+
 }  // namespace sfrdem::io

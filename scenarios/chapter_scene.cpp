@@ -98,6 +98,7 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
   results["cost"] = {{"steps", st.steps},
                      {"particle_steps", st.particle_steps},
                      {"wall_seconds", st.wall_seconds},
+                     {"cpu_seconds", st.cpu_seconds},
                      {"particle_steps_per_second", st.particle_steps_per_second()},
                      {"neighbor_rebuilds", st.rebuilds},
                      {"bytes_per_particle", sim.bytes_per_particle()},

@@ -20,12 +20,17 @@ std::unique_ptr<Simulation> make_simulation(const io::Config& config, int thread
   return simulation;
 }
 
+CollisionScales pair_collision_scales(const io::Config& config) {
+  const SimulationSettings s = io::simulation_settings(config, 1);
+  const double d = config.has("particles.diameter") ? config.number("particles.diameter") : 1.0;
+  const double m = config.has("particles.density") ? config.number("particles.density") * M_PI / 6.0 * d * d * d : 1.0;
+  return collision_scales(s.law, s.pair, 0.5 * m, 0.25 * d, 1.0);
+}
+
 void check_time_step(const io::Config& config) {
   const SimulationSettings s = io::simulation_settings(config, 1);
   // The dt rule of the stability map, for a pair of the scene's particles meeting at 1 d/tau.
-  const double d = config.has("particles.diameter") ? config.number("particles.diameter") : 1.0;
-  const double m = config.has("particles.density") ? config.number("particles.density") * M_PI / 6.0 * d * d * d : 1.0;
-  const TimeStepContext context{s.dt, s.law, collision_scales(s.law, s.pair, 0.5 * m, 0.25 * d, 1.0), 1.0};
+  const TimeStepContext context{s.dt, s.law, pair_collision_scales(config), 1.0};
   const TimeStepAssessment assessment = assess_time_step(context);
   if (assessment.verdict == TimeStepVerdict::unstable && !config.boolean("time.allow_unstable_dt"))
     config.error("time.dt", assessment.message + " (set time.allow_unstable_dt to run anyway)");

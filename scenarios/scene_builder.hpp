@@ -10,6 +10,9 @@
 namespace sfrdem::scenarios {
 
 std::unique_ptr<Simulation> make_simulation(const io::Config& config, int threads);
+// Collision time, restitution and critical step of two of the scene's particles meeting at 1 d/tau
+// (the reference collision of the dt rule and of `dt_over_tc` in the speed-accuracy study).
+CollisionScales pair_collision_scales(const io::Config& config);
 // The stability map's dt rule: warns outside the accurate range, refuses (io::ConfigError on time.dt)
 // beyond the failure line unless time.allow_unstable_dt. Scenes call it while validating their input.
 void check_time_step(const io::Config& config);

@@ -239,7 +239,7 @@ Campaign expand_campaign(const CampaignSpec& spec) {
   }
   check_distinct_scenes(campaign);
 
-  share_packings(campaign);
+  if (spec.share_packings) share_packings(campaign);
   // The scenes as they will run (a case that starts from another's packing reads a file) pass the
   // scene's checks once more, and give the cost estimates.
   for (auto& k : campaign.cases) {

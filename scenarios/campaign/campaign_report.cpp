@@ -1,6 +1,7 @@
 #include "scenarios/campaign/campaign_report.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/json_path.hpp"
 #include "scenarios/campaign/campaign_cost.hpp"
 #include "scenarios/campaign/campaign_results.hpp"
 #include "scenarios/campaign/case_naming.hpp"
@@ -19,11 +20,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-double number(const json& j, const std::string& pointer) {
-  const json::json_pointer p(pointer);
-  return j.contains(p) && j[p].is_number() ? j[p].get<double>() : NAN;
-}
 
 std::string value(double x, const char* format = "{:.3g}") {
   return std::isfinite(x) ? fmt::format(fmt::runtime(format), x) : "-";
@@ -79,11 +75,11 @@ void couette_cases(std::ostringstream& md, const json& results, const std::vecto
     const json& m = c["metrics"];
     const std::string q = m.is_object() && m.value("fitted_quantity", json()).is_string() ? m["fitted_quantity"].get<std::string>() : "linear";
     md << "| " << c["id"].get<std::string>() << " |" << parameter_cells(c, varied) << " " << short_status(c)
-       << " | " << pm(number(m, "/half_width_dem"), number(m, "/half_width_dem_uncertainty")) << " | "
-       << value(number(m, "/half_width/" + q + "/sfr_H1")) << " | " << value(number(m, "/half_width/" + q + "/sfr_H2"))
-       << " | " << value(number(m, "/log_shape_error/H1")) << " / " << value(number(m, "/log_shape_error/H2")) << " | "
-       << value(number(m, "/fit_window/0")) << " - " << value(number(m, "/fit_window/1")) << " | "
-       << human_duration(number(m, "/cost/wall_seconds")) << " |\n";
+       << " | " << pm(io::number_at(m, "/half_width_dem"), io::number_at(m, "/half_width_dem_uncertainty")) << " | "
+       << value(io::number_at(m, "/half_width/" + q + "/sfr_H1")) << " | " << value(io::number_at(m, "/half_width/" + q + "/sfr_H2"))
+       << " | " << value(io::number_at(m, "/log_shape_error/H1")) << " / " << value(io::number_at(m, "/log_shape_error/H2")) << " | "
+       << value(io::number_at(m, "/fit_window/0")) << " - " << value(io::number_at(m, "/fit_window/1")) << " | "
+       << human_duration(io::number_at(m, "/cost/wall_seconds")) << " |\n";
   }
   md << "\nb is the half-width of the fit ln(v/v_w) = a - (ln 2) r / b (dem.md D10) to the quantity each case names "
         "(sfr.fit_quantity: linear = v_theta/v_w, angular = omega/omega_w), DEM errors from the spread of the time "
@@ -98,9 +94,9 @@ void friction_table(std::ostringstream& md, const json& results, const Campaign&
   md << "## Half-width against friction (thesis Table 6.1)\n\n";
   for (const auto& cell : results["sfr_reference"]) {
     md << fmt::format("Cell r_in = {} d, r_out = {} d; b fitted to {} over {} < r < {} d with {} d bins.\n\n",
-                      number(cell, "/inner_radius"), number(cell, "/outer_radius"),
+                      io::number_at(cell, "/inner_radius"), io::number_at(cell, "/outer_radius"),
                       cell["fitted_quantity"] == "linear" ? "ln(v_theta/v_w)" : "ln(omega/omega_w)",
-                      number(cell, "/fit_window/0"), number(cell, "/fit_window/1"), number(cell, "/bin_width"));
+                      io::number_at(cell, "/fit_window/0"), io::number_at(cell, "/fit_window/1"), io::number_at(cell, "/bin_width"));
     std::vector<json> cases;
     for (const auto& c : results["cases"])
       if (std::find(cell["cases"].begin(), cell["cases"].end(), c["id"]) != cell["cases"].end()) cases.push_back(c);
@@ -114,14 +110,14 @@ void friction_table(std::ostringstream& md, const json& results, const Campaign&
       if (k < cases.size()) {
         const json& c = cases[k];
         md << "| " << value(mu_of(c)) << " | "
-           << c["id"].get<std::string>() << " | " << pm(number(c, "/metrics/half_width_dem"), number(c, "/metrics/half_width_dem_uncertainty")) << " |";
+           << c["id"].get<std::string>() << " | " << pm(io::number_at(c, "/metrics/half_width_dem"), io::number_at(c, "/metrics/half_width_dem_uncertainty")) << " |";
       } else {
         md << "| | | |";
       }
       if (k < rows3.size()) {
-        md << " | " << number(rows3[k], "/phi") << " | " << value(number(rows3[k], "/H1")) << " | "
-           << value(number(rows3[k], "/H2")) << " | "
-           << (k < rows4.size() ? value(number(rows4[k], "/H1")) + " | " + value(number(rows4[k], "/H2")) : "- | -")
+        md << " | " << io::number_at(rows3[k], "/phi") << " | " << value(io::number_at(rows3[k], "/H1")) << " | "
+           << value(io::number_at(rows3[k], "/H2")) << " | "
+           << (k < rows4.size() ? value(io::number_at(rows4[k], "/H1")) + " | " + value(io::number_at(rows4[k], "/H2")) : "- | -")
            << " |\n";
       } else {
         md << " | | | | | |\n";
@@ -142,11 +138,11 @@ void silo_table(std::ostringstream& md, const json& results, const std::vector<s
   for (const auto& c : results["cases"]) {
     const json& m = c["metrics"];
     md << "| " << c["id"].get<std::string>() << " |" << parameter_cells(c, varied) << " " << short_status(c)
-       << " | " << pm(number(m, "/width2_slope/dem"), number(m, "/width2_slope/dem_uncertainty")) << " | "
-       << value(number(m, "/width2_slope/sfr")) << " | " << value(number(m, "/width2_slope/theory")) << " | "
-       << pm(number(m, "/width2_intercept/dem"), number(m, "/width2_intercept/dem_uncertainty")) << " | "
-       << value(number(m, "/width2_intercept/sfr")) << " | " << value(number(m, "/width2_intercept/theory")) << " | "
-       << pm(number(m, "/flow_rate/rate"), number(m, "/flow_rate/uncertainty")) << " |\n";
+       << " | " << pm(io::number_at(m, "/width2_slope/dem"), io::number_at(m, "/width2_slope/dem_uncertainty")) << " | "
+       << value(io::number_at(m, "/width2_slope/sfr")) << " | " << value(io::number_at(m, "/width2_slope/theory")) << " | "
+       << pm(io::number_at(m, "/width2_intercept/dem"), io::number_at(m, "/width2_intercept/dem_uncertainty")) << " | "
+       << value(io::number_at(m, "/width2_intercept/sfr")) << " | " << value(io::number_at(m, "/width2_intercept/theory")) << " | "
+       << pm(io::number_at(m, "/flow_rate/rate"), io::number_at(m, "/flow_rate/uncertainty")) << " |\n";
   }
   md << "\nW^2(z) is the mean-square width of the downward-velocity profile at height z; the SFR predicts a line of "
         "slope Ls (2b) whose intercept only the finite orifice shifts (dem.md §4.5).\n\n";
@@ -160,8 +156,8 @@ void generic_table(std::ostringstream& md, const json& results, const std::vecto
   md << "|---|" << header.substr(nl + 1) << "---|---|---|\n";
   for (const auto& c : results["cases"])
     md << "| " << c["id"].get<std::string>() << " |" << parameter_cells(c, varied) << " " << short_status(c)
-       << " | " << value(number(c, "/metrics/cost/particle_steps")) << " | "
-       << human_duration(number(c, "/metrics/cost/wall_seconds")) << " |\n";
+       << " | " << value(io::number_at(c, "/metrics/cost/particle_steps")) << " | "
+       << human_duration(io::number_at(c, "/metrics/cost/wall_seconds")) << " |\n";
   md << "\n";
 }
 

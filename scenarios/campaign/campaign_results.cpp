@@ -1,5 +1,6 @@
 #include "scenarios/campaign/campaign_results.hpp"
 
+#include "io/json_path.hpp"
 #include "io/results_folder.hpp"
 #include "scenarios/campaign/sfr_reference.hpp"
 
@@ -20,11 +21,6 @@ namespace {
 json at(const json& j, const std::string& pointer) {
   const json::json_pointer p(pointer);
   return j.contains(p) ? j[p] : json();
-}
-
-double number(const json& j, const std::string& pointer) {
-  const json v = at(j, pointer);
-  return v.is_number() ? v.get<double>() : NAN;
 }
 
 json couette_metrics(const json& results, const json& inputs) {
@@ -99,7 +95,9 @@ json case_metrics(const std::string& scenario, const json& manifest) {
   m["packing"] = results.value("packing", json());
   m["cost"] = {{"particle_steps", at(results, "/cost/particle_steps")},
                {"wall_seconds", at(results, "/cost/wall_seconds")},
+               {"cpu_seconds", at(results, "/cost/cpu_seconds")},
                {"particle_steps_per_second", at(results, "/cost/particle_steps_per_second")},
+               {"bytes_per_particle", at(results, "/cost/bytes_per_particle")},
                {"threads", at(results, "/cost/threads")}};
   return m;
 }
@@ -109,18 +107,18 @@ std::string headline(const std::string& scenario, const json& m) {
     const json q = at(m, "/fitted_quantity");
     const std::string quantity = q.is_string() ? q.get<std::string>() : "linear";
     return fmt::format("b = {} (DEM, {}), SFR {} (H1) / {} (H2)",
-                       pm(number(m, "/half_width_dem"), number(m, "/half_width_dem_uncertainty"), " d"), quantity,
-                       pm(number(m, "/half_width/" + quantity + "/sfr_H1"), NAN, " d"),
-                       pm(number(m, "/half_width/" + quantity + "/sfr_H2"), NAN, " d"));
+                       pm(io::number_at(m, "/half_width_dem"), io::number_at(m, "/half_width_dem_uncertainty"), " d"), quantity,
+                       pm(io::number_at(m, "/half_width/" + quantity + "/sfr_H1"), NAN, " d"),
+                       pm(io::number_at(m, "/half_width/" + quantity + "/sfr_H2"), NAN, " d"));
   }
   if (scenario == "silo")
     return fmt::format("W^2 slope {} (SFR {}), intercept {}; flow rate {} per tau",
-                       pm(number(m, "/width2_slope/dem"), number(m, "/width2_slope/dem_uncertainty"), " d"),
-                       pm(number(m, "/width2_slope/sfr"), NAN, " d"),
-                       pm(number(m, "/width2_intercept/dem"), number(m, "/width2_intercept/dem_uncertainty"), " d^2"),
-                       pm(number(m, "/flow_rate/rate"), number(m, "/flow_rate/uncertainty"), ""));
-  return fmt::format("{:.3g} particle-steps in {}", number(m, "/cost/particle_steps"),
-                     pm(number(m, "/cost/wall_seconds"), NAN, " s"));
+                       pm(io::number_at(m, "/width2_slope/dem"), io::number_at(m, "/width2_slope/dem_uncertainty"), " d"),
+                       pm(io::number_at(m, "/width2_slope/sfr"), NAN, " d"),
+                       pm(io::number_at(m, "/width2_intercept/dem"), io::number_at(m, "/width2_intercept/dem_uncertainty"), " d^2"),
+                       pm(io::number_at(m, "/flow_rate/rate"), io::number_at(m, "/flow_rate/uncertainty"), ""));
+  return fmt::format("{:.3g} particle-steps in {}", io::number_at(m, "/cost/particle_steps"),
+                     pm(io::number_at(m, "/cost/wall_seconds"), NAN, " s"));
 }
 
 std::vector<std::string> studies(const Campaign& campaign) {

@@ -45,6 +45,10 @@ struct CampaignSpec {
   std::vector<VaryAxis> vary;   // in the order written
   std::vector<CaseSpec> cases;  // empty: one case per point of the vary product
   nlohmann::json input;         // the campaign file's content (recorded in the manifest)
+  // Cases that agree on every packing key start from one saved packing (packing_sharing.hpp). A
+  // speed-accuracy study turns this off: a packing read back from its dump is not the packing in
+  // memory (histories restart, positions are rounded), and each variant's cost includes its packing.
+  bool share_packings = true;
 };
 
 // Reads and checks a campaign file. Throws io::ConfigError naming the file, the JSON path and the reason.

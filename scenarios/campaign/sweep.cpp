@@ -68,9 +68,11 @@ Throughput throughput_for(const SweepOptions& o, const Campaign& campaign, const
 
 }  // namespace
 
-int run_sweep(const SweepOptions& o) {
+int run_sweep(const SweepOptions& o) { return run_campaign(read_campaign_file(o.campaign_file), o); }
+
+int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
   // Every input problem is found before anything is written.
-  const Campaign campaign = expand_campaign(read_campaign_file(o.campaign_file));
+  const Campaign campaign = expand_campaign(spec);
   const std::string root = !o.slurm_dir.empty() ? o.slurm_dir
                            : !o.out.empty()     ? o.out
                                                 : (fs::path("results") / fs::path(o.campaign_file).stem()).string();

@@ -2,6 +2,8 @@
 // `sfrdem sweep`: expand a campaign, print its plan and estimated cost, then run its cases N at a
 // time as `sfrdem run` subprocesses (or write a Slurm job array instead), resuming whatever an earlier
 // sweep left unfinished, and gather the campaign report when every case has ended.
+#include "scenarios/campaign/campaign_spec.hpp"
+
 #include <string>
 
 namespace sfrdem::scenarios::campaign {
@@ -23,5 +25,8 @@ struct SweepOptions {
 // command again to continue), 3 a case failed. Bad input throws io::ConfigError before anything is
 // written.
 int run_sweep(const SweepOptions& options);
+// The same for a campaign already read (a speed-accuracy study builds its own); options.campaign_file
+// still names the file that the Slurm script's report command and the default folder refer to.
+int run_campaign(const CampaignSpec& spec, const SweepOptions& options);
 
 }  // namespace sfrdem::scenarios::campaign

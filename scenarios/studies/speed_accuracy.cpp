@@ -1,0 +1,210 @@
+#include "scenarios/studies/speed_accuracy.hpp"
+
+#include "io/atomic_file.hpp"
+#include "io/config.hpp"
+#include "io/json_path.hpp"
+#include "scenarios/campaign/campaign_results.hpp"
+#include "scenarios/campaign/sweep.hpp"
+#include "scenarios/comparison/run_report.hpp"
+#include "scenarios/studies/speed_accuracy_analysis.hpp"
+#include "scenarios/studies/speed_accuracy_spec.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace sfrdem::scenarios {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+Measurement measurement(const json& metrics, const std::string& value, const std::string& uncertainty) {
+  return {io::number_at(metrics, value), io::number_at(metrics, uncertainty)};
+}
+
+// The mean DEM v/v_w over the bins within 2 d of the driven band, with its standard error, from the
+// run's comparison_profiles.csv (r, dem_v, dem_v_uncertainty, ...): the part of the profile that the
+// wall's roughness and the contact law shape most.
+Measurement near_wall_velocity(const std::string& case_dir, double inner_radius) {
+  std::ifstream in(fs::path(case_dir) / "comparison_profiles.csv");
+  std::string line;
+  if (!std::getline(in, line) || !std::isfinite(inner_radius)) return {};
+  std::vector<std::string> columns;
+  std::stringstream header(line);
+  for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
+  auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  const std::size_t r_col = column("r"), v_col = column("dem_v"), e_col = column("dem_v_uncertainty");
+  if (r_col == columns.size() || v_col == columns.size() || e_col == columns.size()) return {};
+  double sum = 0.0, variance = 0.0;
+  int n = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) row.push_back(c.empty() ? NAN : std::strtod(c.c_str(), nullptr));
+    if (row.size() < columns.size() || row[r_col] > inner_radius + 2.0 || !std::isfinite(row[v_col])) continue;
+    sum += row[v_col];
+    variance += std::isfinite(row[e_col]) ? row[e_col] * row[e_col] : 0.0;
+    ++n;
+  }
+  if (n == 0) return {};
+  return {sum / n, std::sqrt(variance) / n};
+}
+
+VariantResult variant_result(const StudyVariant& v, const json& entry, const std::string& scenario,
+                             const std::string& case_dir) {
+  VariantResult r;
+  r.name = v.name;
+  r.knob = v.knob;
+  r.settings = v.as_written;
+  r.status = entry.value("status", "");
+  r.finished = r.status == "finished";
+  if (!r.finished) return r;
+  const json& m = entry["metrics"];
+  r.wall_seconds = io::number_at(m, "/cost/wall_seconds");
+  r.cpu_seconds = io::number_at(m, "/cost/cpu_seconds");
+  r.particle_steps = io::number_at(m, "/cost/particle_steps");
+  r.bytes_per_particle = io::number_at(m, "/cost/bytes_per_particle");
+  if (scenario == "couette") {
+    r.observed["half_width"] = measurement(m, "/half_width_dem", "/half_width_dem_uncertainty");
+    r.observed["near_wall_velocity"] = near_wall_velocity(case_dir, io::number_at(m, "/cell/inner_radius"));
+    r.particles = io::number_at(m, "/cell/mobile") + io::number_at(m, "/cell/driven") + io::number_at(m, "/cell/frozen");
+  } else {
+    r.observed["width2_slope"] = measurement(m, "/width2_slope/dem", "/width2_slope/dem_uncertainty");
+    r.observed["width2_intercept"] = measurement(m, "/width2_intercept/dem", "/width2_intercept/dem_uncertainty");
+    r.observed["flow_rate"] = measurement(m, "/flow_rate/rate", "/flow_rate/uncertainty");
+    r.particles = io::number_at(m, "/packing/particles");
+  }
+  return r;
+}
+
+std::string value_text(const Measurement& m) {
+  if (!std::isfinite(m.value)) return "-";
+  return std::isfinite(m.uncertainty) ? fmt::format("{:.4g} ± {:.2g}", m.value, m.uncertainty) : fmt::format("{:.4g}", m.value);
+}
+
+std::string report_markdown(const SpeedAccuracySpec& spec, const StudyAssessment& a, const std::vector<Observable>& obs,
+                            bool chart) {
+  std::string md = "# Speed against accuracy: " + spec.name + "\n\n";
+  if (!spec.description.empty()) md += spec.description + "\n\n";
+  md += fmt::format(
+      "Every variant changes one knob of the reference (or a named combination). An error counts only beyond "
+      "{:g} combined standard errors of the variant and the reference (block averaging over the measurement "
+      "window); **bold** marks an error that does. Cost is the time inside the steps of the whole run (packing included), "
+      "in CPU seconds of all its threads (time other processes take from the cores does not count), on the same "
+      "thread count.\n\n",
+      a.significance);
+  if (a.replicas > 0) {
+    md += fmt::format("{} replica{} of the reference (another seed) measure the run-to-run scatter; the block "
+                      "errors are scaled up where the scatter is larger:",
+                      a.replicas, a.replicas == 1 ? "" : "s");
+    for (const auto& o : obs) md += fmt::format(" {} x{:.2f};", o.label, a.uncertainty_inflation.at(o.key));
+    md.back() = '.';
+    md += " (From so few replicas the scatter itself is uncertain by a third or more.)\n\n";
+  } else {
+    md += "No replicas: the uncertainties are the block-averaging errors alone, which can be too small.\n\n";
+  }
+  if (chart) md += "![error against cost](speed_accuracy.png)\n\n";
+  md += "| variant | knob | CPU s | speed-up |";
+  for (const auto& o : obs) md += " " + o.label + " | rel. error |";
+  md += " faithful |\n|---|---|---|---|";
+  for (std::size_t k = 0; k < obs.size(); ++k) md += "---|---|";
+  md += "---|\n";
+  for (const auto& v : a.variants) {
+    md += fmt::format("| {}{} | {} | {} | {} |", v.result.name, v.on_front ? " ★" : "", v.result.knob,
+                      std::isfinite(v.result.cpu_seconds) ? fmt::format("{:.0f}", v.result.cpu_seconds) : "-",
+                      std::isfinite(v.speedup) ? fmt::format("{:.2f}x", v.speedup) : "-");
+    for (const auto& o : obs) {
+      const auto m = v.result.observed.find(o.key);
+      const auto e = v.errors.find(o.key);
+      md += fmt::format(" {} |", m == v.result.observed.end() ? std::string("-") : value_text(m->second));
+      if (e == v.errors.end() || !std::isfinite(e->second.relative_error)) {
+        md += " - |";
+      } else {
+        const std::string pct = fmt::format("{:.1f} %", 100.0 * e->second.relative_error);
+        md += e->second.significant ? fmt::format(" **{}** |", pct) : fmt::format(" {} |", pct);
+      }
+    }
+    md += std::string(" ") + (!v.result.finished ? v.result.status : !v.assessed ? "not assessed" : v.faithful ? "yes" : "no") +
+          " |\n";
+  }
+  md += "\n★ on the Pareto front of cost against counted error.\n\n";
+  md += a.cheapest_faithful.empty()
+            ? "No variant could be judged: the reference has not finished.\n"
+            : "Cheapest faithful variant: **" + a.cheapest_faithful + "** (no observable beyond the combined uncertainty).\n";
+  return md;
+}
+
+}  // namespace
+
+int run_speed_accuracy(const SpeedAccuracyOptions& o) {
+  const SpeedAccuracySpec spec = read_speed_accuracy_file(o.study_file, o.full);
+  campaign::SweepOptions sweep;
+  sweep.campaign_file = o.study_file;
+  sweep.out = !o.out.empty() ? o.out : (fs::path("results") / spec.name).string();
+  sweep.jobs = o.jobs;
+  sweep.threads = o.threads;
+  sweep.throughput = o.throughput;
+  sweep.dry_run = o.dry_run;
+  sweep.report_only = o.report_only;
+  sweep.retry_failed = o.retry_failed;
+  sweep.program = o.program;
+  const int status = campaign::run_campaign(spec.campaign, sweep);
+  if (o.dry_run || status == 130) return status;
+
+  const campaign::Campaign expanded = campaign::expand_campaign(spec.campaign);
+  const campaign::CampaignLayout layout{sweep.out};
+  const json results = campaign::collect_campaign_results(expanded, layout);
+  const std::string scenario = expanded.type->name;
+  std::vector<VariantResult> variants;
+  for (const auto& v : spec.variants)
+    for (const auto& entry : results["cases"])
+      if (entry["id"] == v.name) variants.push_back(variant_result(v, entry, scenario, layout.case_dir(v.name)));
+  const auto observables = observables_of(scenario);
+  const StudyAssessment assessment = assess_variants(variants, kReferenceVariant, observables, spec.significance);
+
+  json out = assessment_json(assessment, observables);
+  out["study"] = spec.name;
+  out["description"] = spec.description;
+  out["scenario"] = scenario;
+  out["full"] = o.full;
+  const fs::path root(sweep.out);
+  io::write_atomically((root / "speed_accuracy.json").string(), [&](std::ostream& s) { s << out.dump(2) << "\n"; });
+  io::write_atomically((root / "speed_accuracy.csv").string(),
+                       [&](std::ostream& s) { s << assessment_csv(assessment, observables); });
+  const bool chart = run_plot_script("../studies/plot_speed_accuracy.py", "'" + sweep.out + "'");
+  io::write_atomically((root / "speed_accuracy.md").string(),
+                       [&](std::ostream& s) { s << report_markdown(spec, assessment, observables, chart); });
+  for (const auto& v : assessment.variants) {
+    std::string line = fmt::format("{:<18} {:<14}", v.result.name, v.result.knob);
+    if (!v.result.finished) {
+      line += " " + v.result.status;
+    } else {
+      line += fmt::format(" {:>7.0f} CPU s", v.result.cpu_seconds);
+      for (const auto& ob : observables) {
+        const auto e = v.errors.find(ob.key);
+        if (e == v.errors.end() || !std::isfinite(e->second.relative_error)) {
+          line += "  " + ob.key + " -";
+          continue;
+        }
+        const double reference = v.result.observed.at(ob.key).value - e->second.delta;
+        line += fmt::format("  {} {:+.1f}%{}", ob.key, 100.0 * e->second.delta / reference,
+                            e->second.significant ? " (beyond uncertainty)" : "");
+      }
+    }
+    std::cout << line << "\n";
+  }
+  if (!assessment.cheapest_faithful.empty())
+    std::cout << "cheapest faithful variant: " << assessment.cheapest_faithful << "\n";
+  std::cout << "results in " << sweep.out << "/speed_accuracy.md\n";
+  return status;
+}
+
+}  // namespace sfrdem::scenarios
