@@ -132,8 +132,9 @@ std::string report_markdown(const SpeedAccuracySpec& spec, const StudyAssessment
         md += e->second.significant ? fmt::format(" **{}** |", pct) : fmt::format(" {} |", pct);
       }
     }
-    md += std::string(" ") + (!v.result.finished ? v.result.status : !v.assessed ? "not assessed" : v.faithful ? "yes" : "no") +
-          " |\n";
+    // A failed run's status line goes on with its diagnosis after the first ';': the table keeps the cause.
+    const std::string status = v.result.status.substr(0, v.result.status.find(';'));
+    md += std::string(" ") + (!v.result.finished ? status : !v.assessed ? "not assessed" : v.faithful ? "yes" : "no") + " |\n";
   }
   md += "\n★ on the Pareto front of cost against counted error.\n\n";
   md += a.cheapest_faithful.empty()
