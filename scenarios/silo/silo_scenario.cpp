@@ -10,10 +10,10 @@
 #include "io/engine_config.hpp"
 #include "io/snapshot_file.hpp"
 #include "scenarios/chapter_scene.hpp"
-#include "scenarios/packing/sphere_placer.hpp"
 #include "scenarios/comparison/run_report.hpp"
 #include "scenarios/comparison/sfr_settings.hpp"
 #include "scenarios/comparison/silo_comparison.hpp"
+#include "scenarios/packing/sphere_placer.hpp"
 #include "scenarios/scene_schema.hpp"
 #include "sfr/profile_fits.hpp"
 
@@ -230,6 +230,7 @@ class SiloScenario : public ChapterScene {
     placer.set_periodic_y(0.0, depth_);
     for (std::size_t i = 0; i < p.size(); ++i)
       if (p.x[i].z() > slab.z_lo - d) placer.add(p.x[i]);
+    std::uint64_t placed = 0;
     for (std::uint64_t k = 0; k < fallen; ++k)
       for (int attempt = 0; attempt < 100; ++attempt) {
         const Vec3 x = slab.random_point(reinsert_random_, 0.5 * d);
@@ -240,9 +241,14 @@ class SiloScenario : public ChapterScene {
         q.radius = 0.5 * d;
         q.mass = config().number("particles.density") * M_PI / 6.0 * d * d * d;
         sim.insert(q);
-        ++reinserted_;
+        ++placed;
         break;
       }
+    reinserted_ += placed;
+    // Particles that find no place (the slab is full) stay counted as removed, and the log says so.
+    if (placed < fallen)
+      spdlog::warn("silo: {} of {} particles leaving the orifice found no free place above the bed and were not reinserted",
+                   fallen - placed, fallen);
   }
 
   double half_width_, depth_, orifice_;
