@@ -52,7 +52,9 @@ TEST(ShippedFiles, StudiesReadWithTheirFullGrid) {
       const auto full = scenarios::read_speed_accuracy_file(f, true);
       // The two chapter studies have a full grid beyond the reduced default; others may not.
       const std::string name = fs::path(f).filename().string();
-      if (name == "couette.json" || name == "silo.json") EXPECT_GT(full.variants.size(), reduced.variants.size()) << f;
+      if (name == "couette.json" || name == "silo.json") {
+        EXPECT_GT(full.variants.size(), reduced.variants.size()) << f;
+      }
       EXPECT_GE(reduced.variants.size(), 2u) << f;
       EXPECT_NO_THROW(scenarios::campaign::expand_campaign(full.campaign)) << f;
     } catch (const std::exception& e) {
