@@ -205,7 +205,9 @@ int run_speed_accuracy(const SpeedAccuracyOptions& o) {
   if (!assessment.cheapest_faithful.empty())
     std::cout << "cheapest faithful variant: " << assessment.cheapest_faithful << "\n";
   std::cout << "results in " << sweep.out << "/speed_accuracy.md\n";
-  return status;
+  // A variant stopped by the health check (too soft, too long a step) is a finding of the study, shown
+  // in its table, not a failure of the study.
+  return status == 3 ? 0 : status;
 }
 
 }  // namespace sfrdem::scenarios

@@ -20,8 +20,8 @@ struct SpeedAccuracyOptions {
   std::string program;      // the sfrdem binary the variants run with
 };
 
-// Exit status as `sfrdem sweep`'s: 0 all finished, 130 interrupted, 3 a variant failed (the chart is
-// still drawn from the variants that finished).
+// Exit status: 0 when every variant has ended, finished or stopped by the health check (a failed
+// variant is a result: the table names its cause); 130 interrupted (run it again to continue).
 int run_speed_accuracy(const SpeedAccuracyOptions& options);
 
 }  // namespace sfrdem::scenarios
