@@ -143,6 +143,24 @@ std::string report_markdown(const SpeedAccuracySpec& spec, const StudyAssessment
   return md;
 }
 
+// One line per variant for the terminal: its cost and each observable's signed error.
+std::string summary_line(const VariantAssessment& v, const std::vector<Observable>& observables) {
+  std::string line = fmt::format("{:<18} {:<14}", v.result.name, v.result.knob);
+  if (!v.result.finished) return line + " " + v.result.status;
+  line += fmt::format(" {:>7.0f} CPU s", v.result.cpu_seconds);
+  for (const auto& ob : observables) {
+    const auto e = v.errors.find(ob.key);
+    if (e == v.errors.end() || !std::isfinite(e->second.relative_error)) {
+      line += "  " + ob.key + " -";
+      continue;
+    }
+    const double reference = v.result.observed.at(ob.key).value - e->second.delta;
+    line += fmt::format("  {} {:+.1f}%{}", ob.key, 100.0 * e->second.delta / reference,
+                        e->second.significant ? " (beyond uncertainty)" : "");
+  }
+  return line;
+}
+
 }  // namespace
 
 int run_speed_accuracy(const SpeedAccuracyOptions& o) {
@@ -183,25 +201,7 @@ int run_speed_accuracy(const SpeedAccuracyOptions& o) {
   const bool chart = run_plot_script("../studies/plot_speed_accuracy.py", "'" + sweep.out + "'");
   io::write_atomically((root / "speed_accuracy.md").string(),
                        [&](std::ostream& s) { s << report_markdown(spec, assessment, observables, chart); });
-  for (const auto& v : assessment.variants) {
-    std::string line = fmt::format("{:<18} {:<14}", v.result.name, v.result.knob);
-    if (!v.result.finished) {
-      line += " " + v.result.status;
-    } else {
-      line += fmt::format(" {:>7.0f} CPU s", v.result.cpu_seconds);
-      for (const auto& ob : observables) {
-        const auto e = v.errors.find(ob.key);
-        if (e == v.errors.end() || !std::isfinite(e->second.relative_error)) {
-          line += "  " + ob.key + " -";
-          continue;
-        }
-        const double reference = v.result.observed.at(ob.key).value - e->second.delta;
-        line += fmt::format("  {} {:+.1f}%{}", ob.key, 100.0 * e->second.delta / reference,
-                            e->second.significant ? " (beyond uncertainty)" : "");
-      }
-    }
-    std::cout << line << "\n";
-  }
+  for (const auto& v : assessment.variants) std::cout << summary_line(v, observables) << "\n";
   if (!assessment.cheapest_faithful.empty())
     std::cout << "cheapest faithful variant: " << assessment.cheapest_faithful << "\n";
   std::cout << "results in " << sweep.out << "/speed_accuracy.md\n";
