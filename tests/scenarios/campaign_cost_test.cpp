@@ -19,16 +19,9 @@ using namespace scenarios::campaign;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-Campaign expand(const json& base, const char* blocks) {
-  ordered_json c = ordered_json::parse(blocks);
-  c["campaign"] = "t";
-  c["base"] = ordered_json::parse(base.dump());
-  return expand_campaign(parse_campaign(c, "/tmp/sfrdem-campaign/t.json"));
-}
-
 TEST(CampaignCost, CasesReusingAPackingWaitForItsMaker) {
   // Two frictions (two packings), each with two shear rates (the second reuses the first's packing).
-  const auto c = expand(tiny_couette(), R"({"vary": {"contact.mu": [0.1, 0.3], "shear.angular_velocity": [0.05, 0.1]}})");
+  const auto c = expand_with_base(tiny_couette(), R"({"vary": {"contact.mu": [0.1, 0.3], "shear.angular_velocity": [0.05, 0.1]}})");
   const Throughput rate{1e6, "given"};
   const std::vector<bool> all(4, true);
   const auto one = estimate_cost(c, all, rate, 1);

@@ -17,13 +17,6 @@ using namespace scenarios::campaign;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-Campaign expand(const json& base, const char* blocks) {
-  ordered_json c = ordered_json::parse(blocks);
-  c["campaign"] = "t";
-  c["base"] = ordered_json::parse(base.dump());
-  return expand_campaign(parse_campaign(c, "/tmp/sfrdem-campaign/t.json"));
-}
-
 std::vector<std::string> makers(const Campaign& c) {
   std::vector<std::string> out;
   for (const auto& k : c.cases) out.push_back(k.packing_from);
@@ -31,7 +24,7 @@ std::vector<std::string> makers(const Campaign& c) {
 }
 
 TEST(CampaignPacking, ShearRatesShareOnePacking) {
-  const auto c = expand(tiny_couette(), R"({"vary": {"shear.angular_velocity": [0.05, 0.1, 0.2]},
+  const auto c = expand_with_base(tiny_couette(), R"({"vary": {"shear.angular_velocity": [0.05, 0.1, 0.2]},
                                             "cases": [{"name": "a", "measure.blocks": 2}, {"name": "b"}]})");
   ASSERT_EQ(c.cases.size(), 6u);
   const CampaignCase& maker = c.cases[0];
@@ -58,45 +51,45 @@ TEST(CampaignPacking, ShearRatesShareOnePacking) {
 }
 
 TEST(CampaignPacking, EachFrictionGetsItsOwnPacking) {
-  const auto c = expand(tiny_couette(), R"({"vary": {"contact.mu": [0.1, 0.3, 0.5]}})");
+  const auto c = expand_with_base(tiny_couette(), R"({"vary": {"contact.mu": [0.1, 0.3, 0.5]}})");
   EXPECT_EQ(makers(c), (std::vector<std::string>{"", "", ""}));
   for (const auto& k : c.cases) EXPECT_EQ(k.scene["packing"]["method"], "generate");
   // So the friction sweep with a shear-rate study inside it has one packing per friction.
-  const auto d = expand(tiny_couette(), R"({"vary": {"contact.mu": [0.1, 0.3], "shear.angular_velocity": [0.05, 0.1]}})");
+  const auto d = expand_with_base(tiny_couette(), R"({"vary": {"contact.mu": [0.1, 0.3], "shear.angular_velocity": [0.05, 0.1]}})");
   EXPECT_EQ(makers(d), (std::vector<std::string>{"", "mu-0.1_angular_velocity-0.05", "", "mu-0.3_angular_velocity-0.05"}));
 }
 
 TEST(CampaignPacking, GeometryLawAndFixedSeedsKeepPackingsApart) {
-  EXPECT_EQ(makers(expand(tiny_couette(), R"({"vary": {"geometry.outer_radius": [14.5, 15]}})")),
+  EXPECT_EQ(makers(expand_with_base(tiny_couette(), R"({"vary": {"geometry.outer_radius": [14.5, 15]}})")),
             (std::vector<std::string>{"", ""}));
-  EXPECT_EQ(makers(expand(tiny_couette(), R"({"vary": {"contact.law": ["hertz", "hooke"]}})")),
+  EXPECT_EQ(makers(expand_with_base(tiny_couette(), R"({"vary": {"contact.law": ["hertz", "hooke"]}})")),
             (std::vector<std::string>{"", ""}));
-  EXPECT_EQ(makers(expand(tiny_couette(), R"({"vary": {"seed": [1, 2]}})")), (std::vector<std::string>{"", ""}));
+  EXPECT_EQ(makers(expand_with_base(tiny_couette(), R"({"vary": {"seed": [1, 2]}})")), (std::vector<std::string>{"", ""}));
   // A fixed seed shared by all still shares.
   auto seeded = tiny_couette();
   seeded["seed"] = 3;
-  EXPECT_EQ(makers(expand(seeded, R"({"vary": {"shear.angular_velocity": [0.05, 0.1]}})")),
+  EXPECT_EQ(makers(expand_with_base(seeded, R"({"vary": {"shear.angular_velocity": [0.05, 0.1]}})")),
             (std::vector<std::string>{"", "angular_velocity-0.05"}));
 }
 
 TEST(CampaignPacking, SiloSharesAcrossDrainingNotAcrossFilling) {
   // drain.friction applies from the opening of the orifice; contact.mu is the filling friction.
-  EXPECT_EQ(makers(expand(quick_silo(), R"({"vary": {"drain.friction": [0.3, 0.5], "measure.bin_width": [0.5, 1]}})")),
+  EXPECT_EQ(makers(expand_with_base(quick_silo(), R"({"vary": {"drain.friction": [0.3, 0.5], "measure.bin_width": [0.5, 1]}})")),
             (std::vector<std::string>{"", "friction-0.3_bin_width-0.5", "friction-0.3_bin_width-0.5",
                                       "friction-0.3_bin_width-0.5"}));
-  EXPECT_EQ(makers(expand(quick_silo(), R"({"vary": {"contact.mu": [0.3, 0.5]}})")), (std::vector<std::string>{"", ""}));
-  EXPECT_EQ(makers(expand(quick_silo(), R"({"vary": {"geometry.orifice_half_width": [1, 1.5]}})")),
+  EXPECT_EQ(makers(expand_with_base(quick_silo(), R"({"vary": {"contact.mu": [0.3, 0.5]}})")), (std::vector<std::string>{"", ""}));
+  EXPECT_EQ(makers(expand_with_base(quick_silo(), R"({"vary": {"geometry.orifice_half_width": [1, 1.5]}})")),
             (std::vector<std::string>{"", ""}));
 }
 
 TEST(CampaignPacking, ScenesWithoutAPackingPhaseOrAlreadyFromAFileNeverShare) {
   auto from_file = quick_silo();
   from_file["packing"] = {{"method", "file"}, {"file", "/data/settled.dump"}};
-  const auto c = expand(from_file, R"({"vary": {"drain.friction": [0.3, 0.5]}})");
+  const auto c = expand_with_base(from_file, R"({"vary": {"drain.friction": [0.3, 0.5]}})");
   EXPECT_EQ(makers(c), (std::vector<std::string>{"", ""}));
   for (const auto& k : c.cases) EXPECT_EQ(k.scene["packing"]["file"], "/data/settled.dump");
   const json box = json::parse(R"({"scenario": "box", "run": {"steps": 10}})");
-  EXPECT_EQ(makers(expand(box, R"({"vary": {"time.dt": [1e-4, 2e-4]}})")), (std::vector<std::string>{"", ""}));
+  EXPECT_EQ(makers(expand_with_base(box, R"({"vary": {"time.dt": [1e-4, 2e-4]}})")), (std::vector<std::string>{"", ""}));
   EXPECT_TRUE(post_packing_prefixes("box").empty());
 }
 

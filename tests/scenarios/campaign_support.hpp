@@ -3,6 +3,7 @@
 // files written into a fresh folder, and the sfrdem program (SFRDEM_BINARY) run in the foreground or
 // started in the background for tests that signal it.
 #include "scene_runner.hpp"
+#include "scenarios/campaign/campaign_expansion.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,14 @@
 extern char** environ;
 
 namespace sfrdem::testing {
+
+// The campaign of `blocks` ("vary", "cases", as JSON text) on the scene `base`, expanded.
+inline scenarios::campaign::Campaign expand_with_base(const nlohmann::json& base, const char* blocks) {
+  nlohmann::ordered_json c = nlohmann::ordered_json::parse(blocks);
+  c["campaign"] = "t";
+  c["base"] = nlohmann::ordered_json::parse(base.dump());
+  return scenarios::campaign::expand_campaign(scenarios::campaign::parse_campaign(c, "/tmp/sfrdem-campaign/t.json"));
+}
 
 // 150 particles between walls at +-5 d: packing, drain and measurement in well under a second.
 inline nlohmann::json quick_silo() {
