@@ -45,7 +45,9 @@ Collision collision_of(const io::Config& config) {
 // Softer springs with the rescaled damping and step collide exactly as the stiff ones, in units of the
 // longer collision: the same e_n and the same number of steps in contact. For Hooke the scaling is
 // exact; for Hertz it is exact too at a given impact speed (the damping group is gamma t_c^(3/2)
-// v^(1/2)), so both must hold to the discrete-time resolution: e_n within 0.2 %, steps within one.
+// v^(1/2)), so both must hold to the discrete-time resolution of collision_test.cpp: e_n within
+// 0.1 % (the step at which contact begins shifts with the scaled gap; measured 0.06 % for Hooke at
+// s = 10, 4e-6 for Hertz), steps within one.
 TEST(SpeedAccuracyKnobs, SofterSpringsKeepRestitutionAndStepsPerCollision) {
   for (const std::string law : {"hooke", "hertz"}) {
     const io::Config stiff = scene_config(law);
@@ -55,7 +57,7 @@ TEST(SpeedAccuracyKnobs, SofterSpringsKeepRestitutionAndStepsPerCollision) {
       const io::Config soft = scene_config(law, knobs);
       EXPECT_DOUBLE_EQ(soft.number("contact.kn"), 2e5 / s);
       const Collision c = collision_of(soft);
-      EXPECT_NEAR(c.restitution, reference.restitution, 2e-3 * reference.restitution) << law << " s = " << s;
+      EXPECT_NEAR(c.restitution, reference.restitution, 1e-3 * reference.restitution) << law << " s = " << s;
       EXPECT_NEAR(c.contact_steps, reference.contact_steps, 1) << law << " s = " << s;
       // The step grows as t_c: sqrt(s) for Hooke, s^(2/5) for Hertz.
       EXPECT_NEAR(soft.number("time.dt") / 1e-4, std::pow(s, law == "hooke" ? 0.5 : 0.4), 1e-12);
@@ -230,7 +232,7 @@ TEST(SpeedAccuracyStudy, RunsEndToEndAndJudgesEveryVariant) {
   EXPECT_TRUE(snap["faithful"].get<bool>());
   const json& soft = s["variants"][2];
   EXPECT_TRUE(soft["assessed"].get<bool>()) << soft.dump();
-  EXPECT_NEAR(soft["settings"]["stiffness_scale"].get<double>(), 10.0, 0.0);
+  EXPECT_EQ(soft["settings"]["stiffness_scale"].get<double>(), 10.0);
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/speed_accuracy.csv"));
   EXPECT_NE(read_text(dir + "/out/speed_accuracy.md").find("| snapshots"), std::string::npos);
 }
