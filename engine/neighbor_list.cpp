@@ -1,5 +1,6 @@
 #include "engine/neighbor_list.hpp"
 
+#include <algorithm>
 #include <numeric>
 
 namespace sfrdem {
@@ -8,8 +9,14 @@ std::size_t NeighborList::touching_count() const {
   return std::accumulate(touching.begin(), touching.end(), std::size_t{0});
 }
 
+void NeighborList::assign_owners() {
+  owner.resize(entries());
+  for (std::uint32_t i = 0; i + 1 < offset.size(); ++i)
+    std::fill(owner.begin() + offset[i], owner.begin() + offset[i + 1], i);
+}
+
 std::size_t NeighborList::bytes() const {
-  return (offset.capacity() + image_begin.capacity()) * sizeof(std::uint32_t) + partner.capacity() * sizeof(std::uint32_t) +
+  return (offset.capacity() + owner.capacity() + partner.capacity()) * sizeof(std::uint32_t) +
          shear.capacity() * sizeof(Vec3) + touching.capacity();
 }
 

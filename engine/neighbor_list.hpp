@@ -24,9 +24,9 @@ class NeighborList {
   static int image_of(std::uint32_t packed) { return static_cast<int>(packed >> kIndexBits); }
 
   std::vector<std::uint32_t> offset{0};  // size particles + 1
-  // Within row i, entries [offset[i], image_begin[i]) see their partner directly and the rest through
-  // an image transform; the direct ones are the common case and take the fast (vectorised) path.
-  std::vector<std::uint32_t> image_begin;
+  // The owner slot of every entry (the row it is in): the pair pass runs over a block's entries as
+  // one flat vectorised loop, where most rows hold only a few entries.
+  std::vector<std::uint32_t> owner;
   std::vector<std::uint32_t> partner;
   std::vector<Vec3> shear;               // tangential history per entry
   std::vector<std::uint8_t> touching;    // 1 while the pair overlaps
@@ -34,6 +34,8 @@ class NeighborList {
   std::size_t particles() const { return offset.size() - 1; }
   std::size_t entries() const { return partner.size(); }
   std::size_t touching_count() const;
+  // Fills `owner` from `offset`.
+  void assign_owners();
   std::size_t bytes() const;
 };
 

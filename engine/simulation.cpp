@@ -304,7 +304,7 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
   std::uint64_t touching_count = 0;
   double max_fraction = tally.max_overlap_fraction;
   const double* __restrict xd = reinterpret_cast<const double*>(x);  // x, y, z of slot j at 3j
-  const std::uint32_t* __restrict image_begin = list_.image_begin.data();
+  const std::uint32_t* __restrict owner = list_.owner.data();
   PairBatch& batch = *batches_[b];
   batch.size = 0;
 
@@ -339,94 +339,86 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
     batch.size = 0;
   };
 
-  // Squared gap to contact of a chunk of listed pairs; negative means touching.
-  constexpr std::uint32_t kChunk = 64;
+  // Queues a touching pair for the batched contact law.
+  auto touch = [&](std::uint32_t e, std::uint32_t i, std::uint32_t j, int image, double dx, double dy, double dz) {
+    touching[e] = 1;
+    const double ri = radius[i], rj = radius[j];
+    const ImageTransform* t = image ? &transforms[image] : nullptr;
+    const Vec3 vr = v[i] - (t ? t->rotate(v[j]) : v[j]);
+    const Vec3 w = ri * omega[i] + rj * (t ? t->rotate(omega[j]) : omega[j]);
+    const int k = batch.size++;
+    batch.entry[k] = e;
+    batch.owner[k] = i;
+    batch.partner[k] = j;
+    batch.image[k] = static_cast<std::uint8_t>(image);
+    batch.dx[k] = dx;
+    batch.dy[k] = dy;
+    batch.dz[k] = dz;
+    batch.rsq[k] = dx * dx + dy * dy + dz * dz;
+    batch.ri[k] = ri;
+    batch.rj[k] = rj;
+    batch.mi[k] = mass[i];
+    batch.mj[k] = mass[j];
+    batch.frozen_i[k] = group[i] == Group::frozen ? 1.0 : 0.0;
+    batch.frozen_j[k] = group[j] == Group::frozen ? 1.0 : 0.0;
+    batch.vr1[k] = vr.x();
+    batch.vr2[k] = vr.y();
+    batch.vr3[k] = vr.z();
+    batch.w1[k] = w.x();
+    batch.w2[k] = w.y();
+    batch.w3[k] = w.z();
+    batch.s1[k] = shear[e].x();
+    batch.s2[k] = shear[e].y();
+    batch.s3[k] = shear[e].z();
+    if (batch.full()) flush();
+  };
+  auto separated = [&](std::uint32_t e) {
+    touching[e] = 0;
+    shear[e].setZero();
+  };
+
+  // The block's entries in chunks, as one flat list: most rows hold only a few entries, so a loop per
+  // owner would spend its time starting and ending. A vectorised pass computes every gap (as if the
+  // partner were seen directly), then the touching pairs and the few seen through an image are
+  // visited in entry order, so that the summation order is fixed by the lists alone.
+  constexpr std::uint32_t kChunk = 256;
   alignas(64) double gap[kChunk];
-  for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
-    const double xi = x[i].x(), yi = x[i].y(), zi = x[i].z();
-    const double ri = radius[i];
-    const double mi = mass[i];
-    const bool frozen_i = group[i] == Group::frozen;
-    const Vec3 vi = v[i];
-    const Vec3 spin_i = ri * omega[i];
-
-    // Queues a touching pair for the batched contact law.
-    auto touch = [&](std::uint32_t e, std::uint32_t j, int image, double dx, double dy, double dz) {
-      touching[e] = 1;
-      const double rj = radius[j];
-      const ImageTransform* t = image ? &transforms[image] : nullptr;
-      const Vec3 vr = vi - (t ? t->rotate(v[j]) : v[j]);
-      const Vec3 w = spin_i + rj * (t ? t->rotate(omega[j]) : omega[j]);
-      const int k = batch.size++;
-      batch.entry[k] = e;
-      batch.owner[k] = i;
-      batch.partner[k] = j;
-      batch.image[k] = static_cast<std::uint8_t>(image);
-      batch.dx[k] = dx;
-      batch.dy[k] = dy;
-      batch.dz[k] = dz;
-      batch.rsq[k] = dx * dx + dy * dy + dz * dz;
-      batch.ri[k] = ri;
-      batch.rj[k] = rj;
-      batch.mi[k] = mi;
-      batch.mj[k] = mass[j];
-      batch.frozen_i[k] = frozen_i ? 1.0 : 0.0;
-      batch.frozen_j[k] = group[j] == Group::frozen ? 1.0 : 0.0;
-      batch.vr1[k] = vr.x();
-      batch.vr2[k] = vr.y();
-      batch.vr3[k] = vr.z();
-      batch.w1[k] = w.x();
-      batch.w2[k] = w.y();
-      batch.w3[k] = w.z();
-      batch.s1[k] = shear[e].x();
-      batch.s2[k] = shear[e].y();
-      batch.s3[k] = shear[e].z();
-      if (batch.full()) flush();
-    };
-    auto separated = [&](std::uint32_t e) {
-      if (touching[e]) {
-        touching[e] = 0;
-        shear[e].setZero();
-      }
-    };
-
-    // Direct partners: a vectorised pass computes every gap, then the few touching pairs are queued.
-    // Most listed pairs do not touch, so the first pass is most of their cost.
-    const std::uint32_t direct_end = image_begin[i];
-    for (std::uint32_t start = offset[i]; start < direct_end; start += kChunk) {
-      const std::uint32_t n = std::min(kChunk, direct_end - start);
+  std::uint32_t visit[kChunk];
+  const std::uint32_t entries_end = offset[layout_.end(b)];
+  for (std::uint32_t start = offset[layout_.begin(b)]; start < entries_end; start += kChunk) {
+    const std::uint32_t n = std::min(kChunk, entries_end - start);
 #pragma omp simd
-      for (std::uint32_t k = 0; k < n; ++k) {
-        const std::uint32_t j = partner[start + k] & NeighborList::kIndexMask;
-        const double dx = xi - xd[3 * j], dy = yi - xd[3 * j + 1], dz = zi - xd[3 * j + 2];
-        const double radsum = ri + radius[j];
-        gap[k] = dx * dx + dy * dy + dz * dz - radsum * radsum;
-      }
-      // Which pairs touch is unpredictable (half of them in a dense packing), so the touching ones are
-      // listed without branches first; a pair that stopped touching (rare) clears its history.
-      std::uint32_t hits[kChunk];
-      std::uint32_t hit_count = 0;
-      for (std::uint32_t k = 0; k < n; ++k) {
-        hits[hit_count] = k;
-        hit_count += gap[k] < 0.0;
-      }
-      for (std::uint32_t k = 0; k < n; ++k)
-        if ((gap[k] >= 0.0) & (touching[start + k] != 0)) separated(start + k);
-      for (std::uint32_t h = 0; h < hit_count; ++h) {
-        const std::uint32_t e = start + hits[h];
-        const std::uint32_t j = partner[e];  // direct: no image bits
-        touch(e, j, 0, xi - xd[3 * j], yi - xd[3 * j + 1], zi - xd[3 * j + 2]);
-      }
+    for (std::uint32_t k = 0; k < n; ++k) {
+      // Signed 32-bit slots (below 2^27, so 3 j fits) let the compiler gather with 32-bit indices.
+      const std::int32_t i = static_cast<std::int32_t>(owner[start + k]);
+      const std::int32_t j = static_cast<std::int32_t>(partner[start + k] & NeighborList::kIndexMask);
+      const double dx = xd[3 * i] - xd[3 * j], dy = xd[3 * i + 1] - xd[3 * j + 1], dz = xd[3 * i + 2] - xd[3 * j + 2];
+      const double radsum = radius[i] + radius[j];
+      gap[k] = dx * dx + dy * dy + dz * dz - radsum * radsum;
     }
-    // Partners seen through a periodic image.
-    for (std::uint32_t e = direct_end; e < offset[i + 1]; ++e) {
+    // Which pairs touch is unpredictable (half of them in a dense packing), so the entries to visit
+    // are listed without branches; a direct pair that stopped touching (rare) clears its history.
+    std::uint32_t visits = 0;
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const bool through_image = partner[start + k] > NeighborList::kIndexMask;
+      visit[visits] = k;
+      visits += (gap[k] < 0.0) | through_image;
+      if ((gap[k] >= 0.0) & !through_image & (touching[start + k] != 0)) separated(start + k);
+    }
+    for (std::uint32_t h = 0; h < visits; ++h) {
+      const std::uint32_t e = start + visit[h];
+      const std::uint32_t i = owner[e];
       const std::uint32_t j = NeighborList::slot_of(partner[e]);
       const int image = NeighborList::image_of(partner[e]);
+      if (!image) {
+        touch(e, i, j, 0, xd[3 * i] - xd[3 * j], xd[3 * i + 1] - xd[3 * j + 1], xd[3 * i + 2] - xd[3 * j + 2]);
+        continue;
+      }
       const Vec3 xj = transforms[image].apply(x[j]);
-      const double dx = xi - xj.x(), dy = yi - xj.y(), dz = zi - xj.z();
-      const double radsum = ri + radius[j];
-      if (dx * dx + dy * dy + dz * dz < radsum * radsum) touch(e, j, image, dx, dy, dz);
-      else separated(e);
+      const double dx = x[i].x() - xj.x(), dy = x[i].y() - xj.y(), dz = x[i].z() - xj.z();
+      const double radsum = radius[i] + radius[j];
+      if (dx * dx + dy * dy + dz * dz < radsum * radsum) touch(e, i, j, image, dx, dy, dz);
+      else if (touching[e]) separated(e);
     }
   }
   flush();

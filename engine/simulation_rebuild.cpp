@@ -184,7 +184,7 @@ void Simulation::build_lists() {
 
   const bool exclude = settings_.neighbor.exclude_rigid_pairs;
   std::vector<std::vector<std::uint32_t>> partners(layout_.count);
-  std::vector<std::uint32_t> count(n, 0), direct(n, 0);
+  std::vector<std::uint32_t> count(n, 0);
   const auto dims = grid_.dims();
   parallel_->for_each(layout_.count, [&](std::size_t bk) {
     const int b = static_cast<int>(bk);
@@ -235,7 +235,6 @@ void Simulation::build_lists() {
       const std::size_t before = out.size();
       for (std::size_t k = 0; k < n; ++k)
         if (!NeighborList::image_of(kept[k])) out.push_back(kept[k]);
-      direct[i] = static_cast<std::uint32_t>(out.size() - before);
       for (std::size_t k = 0; k < n; ++k)
         if (NeighborList::image_of(kept[k])) out.push_back(kept[k]);
       count[i] = static_cast<std::uint32_t>(out.size() - before);
@@ -244,13 +243,10 @@ void Simulation::build_lists() {
 
   NeighborList fresh;
   fresh.offset.assign(n + 1, 0);
-  fresh.image_begin.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    fresh.offset[i + 1] = fresh.offset[i] + count[i];
-    fresh.image_begin[i] = fresh.offset[i] + direct[i];
-  }
+  for (std::size_t i = 0; i < n; ++i) fresh.offset[i + 1] = fresh.offset[i] + count[i];
   fresh.partner.reserve(fresh.offset[n]);
   for (const auto& part : partners) fresh.partner.insert(fresh.partner.end(), part.begin(), part.end());
+  fresh.assign_owners();
   fresh.shear.assign(fresh.partner.size(), Vec3::Zero());
   fresh.touching.assign(fresh.partner.size(), 0);
   list_ = std::move(fresh);

@@ -12,7 +12,7 @@ namespace sfrdem {
 
 namespace {
 constexpr char kMagic[8] = {'S', 'F', 'R', 'D', 'E', 'M', 'S', 'T'};
-constexpr std::uint32_t kFormatVersion = 5;
+constexpr std::uint32_t kFormatVersion = 6;
 
 template <class T>
 void put(std::ostream& out, const T& value) {
@@ -90,7 +90,6 @@ void Simulation::save_state(std::ostream& out) const {
   put_vector(out, driven_start_);
   put_vector(out, x_at_build_);
   put_vector(out, list_.offset);
-  put_vector(out, list_.image_begin);
   put_vector(out, list_.partner);
   put_vector(out, list_.shear);
   put_vector(out, list_.touching);
@@ -143,7 +142,6 @@ void Simulation::load_state(std::istream& in) {
   get_vector(in, driven_start_);
   get_vector(in, x_at_build_);
   get_vector(in, list_.offset);
-  get_vector(in, list_.image_begin);
   get_vector(in, list_.partner);
   get_vector(in, list_.shear);
   get_vector(in, list_.touching);
@@ -165,8 +163,11 @@ void Simulation::load_state(std::istream& in) {
   monitor_.restore(std::deque<HealthMonitor::Sample>(window.begin(), window.end()), steps_seen);
   const std::size_t n = p.id.size();
   if (p.x.size() != n || list_.offset.size() != n + 1 || wall_shear_.size() != n * wall_slots_ || wall_touching_.size() != n || driven_origin_.size() != n || driven_start_.size() != n ||
-      layout_.start.size() != static_cast<std::size_t>(layout_.count) + 1 || layout_.start.back() != n)
+      layout_.start.size() != static_cast<std::size_t>(layout_.count) + 1 || layout_.start.back() != n ||
+      !std::is_sorted(list_.offset.begin(), list_.offset.end()) || list_.offset.back() != list_.partner.size() ||
+      list_.shear.size() != list_.partner.size() || list_.touching.size() != list_.partner.size())
     throw std::runtime_error("state file is inconsistent");
+  list_.assign_owners();
   tallies_.assign(layout_.count, BlockTally{});
   initialised_ = true;
 }
