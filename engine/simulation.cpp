@@ -51,6 +51,19 @@ void Simulation::add_wall(Wall wall) {
   walls_.push_back(std::move(wall));
 }
 
+Wall& Simulation::wall(std::size_t k) {
+  if (initialised_) throw std::logic_error("walls change after initialise() only through set_wall_enabled or set_hole_open");
+  return walls_.at(k);
+}
+
+void Simulation::set_wall_enabled(std::size_t k, bool enabled) { walls_.at(k).enabled = enabled; }
+
+void Simulation::set_hole_open(std::size_t k, bool open) {
+  PlaneWall* plane = std::get_if<PlaneWall>(&walls_.at(k).shape);
+  if (!plane) throw std::invalid_argument("wall '" + walls_[k].name + "' is not a plane and has no hole");
+  plane->hole_open = open;  // the hole lies in the plane: the wall's candidates stay the same
+}
+
 void Simulation::set_dt(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("dt must be positive");
   settings_.dt = dt;
@@ -178,17 +191,19 @@ void Simulation::step() {
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = process_cpu_seconds();
   initial_integrate();
+  // The clock moves to the end of the step with the positions, so that walls stand where they are at
+  // that time during the force pass (as LAMMPS, which advances the step counter first).
+  time_ += settings_.dt;
+  ++step_;
   const auto t_integrated = std::chrono::steady_clock::now();
   stats_.integrate_seconds += std::chrono::duration<double>(t_integrated - t0).count();
   double max_disp = 0.0;
   for (const auto& t : tallies_) max_disp = std::max(max_disp, t.max_displacement_squared);
   const double half_skin = 0.5 * settings_.neighbor.skin;
-  if (rebuild_needed_ || max_disp > half_skin * half_skin) rebuild();
+  if (rebuild_needed_ || max_disp > half_skin * half_skin || largest_wall_shift() > half_skin) rebuild();
   const auto t_forces = std::chrono::steady_clock::now();
   dispatch_forces(/*update_history=*/true, /*integrate=*/true);
   stats_.force_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_forces).count();
-  time_ += settings_.dt;
-  ++step_;
   reduce_health();
   const auto t1 = std::chrono::steady_clock::now();
   ++stats_.steps;
@@ -438,16 +453,16 @@ void Simulation::finish_block(const Law& /*pair_law*/, int b, bool update_histor
     const Law law{wall.coefficients};
     const Vec3 displacement = wall.motion.velocity * time_;
     const std::uint32_t wall_bits = ((1u << wall.slots()) - 1u) << wall.first_slot;
+    const std::vector<std::uint32_t>& candidates = wall_candidates_[b * walls_.size() + w];
     std::visit(
         [&](const auto& shape) {
-          for (std::uint32_t i = begin; i < end; ++i) {
+          for (const std::uint32_t i : candidates) {
             Vec3* history = &wall_shear_[static_cast<std::size_t>(i) * wall_slots_ + wall.first_slot];
             // One bit per history slot says which slots hold a history, so that a particle away from
             // the wall costs no read of its (zero) histories.
             std::uint32_t& bits = wall_touching_[i];
             WallContact contact;
-            const bool acts = wall.acts_on(p.group[i]);
-            if (!acts || !shape.find_contact(p.x[i], p.radius[i], displacement, contact)) {
+            if (!wall.enabled || !shape.find_contact(p.x[i], p.radius[i], displacement, contact)) {
               if (bits & wall_bits) {
                 for (int s = 0; s < shape.slots(); ++s) history[s].setZero();
                 bits &= ~wall_bits;

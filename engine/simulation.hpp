@@ -77,7 +77,11 @@ class Simulation {
   const Boundaries& boundaries() const { return boundaries_; }
   DrivenMotion& driven_motion() { return driven_; }
   const std::vector<Wall>& walls() const { return walls_; }
-  Wall& wall(std::size_t k) { return walls_[k]; }
+  // Walls may be changed freely before initialise(); after it, only through the two setters below,
+  // since each rebuild lists the particles near each wall (which a moved wall would invalidate).
+  Wall& wall(std::size_t k);
+  void set_wall_enabled(std::size_t k, bool enabled);
+  void set_hole_open(std::size_t k, bool open);  // a plane wall's hole
   // Walls may be added before initialise() only.
   void add_wall(Wall wall);
   const NeighborList& neighbors() const { return list_; }
@@ -137,6 +141,8 @@ class Simulation {
   void transfer_history(const NeighborList& old_list, const std::vector<std::uint32_t>& new_to_old,
                         const std::vector<std::uint8_t>& remap_code);
   void build_lists();
+  void select_wall_candidates();
+  double largest_wall_shift() const;
   void reduce_health();
 
   SimulationSettings settings_;
@@ -146,6 +152,11 @@ class Simulation {
   int wall_slots_ = 0;
   std::vector<Vec3> wall_shear_;  // particle-major: wall_slots_ entries per particle
   std::vector<std::uint32_t> wall_touching_;  // per particle, bit s: wall history slot s is in use
+  // Per block and wall (index block * walls + wall): the slots within one skin of the wall at the
+  // last rebuild, the only ones that can touch it before the next (which comes once a particle or
+  // a wall has moved half a skin). Most particles are far from every wall and cost nothing.
+  std::vector<std::vector<std::uint32_t>> wall_candidates_;
+  std::vector<Vec3> wall_shift_at_build_;  // per wall: its displacement at the last rebuild
   std::vector<Vec3> driven_origin_;  // per particle: position when it joined the driven group
   std::vector<double> driven_start_; // and the time it joined
   DrivenMotion driven_;

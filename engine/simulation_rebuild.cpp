@@ -149,6 +149,9 @@ void Simulation::rebuild() {
   build_lists();
   transfer_history(old_list, new_to_old, remap_sorted);
   x_at_build_ = p.x;
+  wall_shift_at_build_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) wall_shift_at_build_[w] = walls_[w].motion.velocity * time_;
+  select_wall_candidates();
   rebuild_needed_ = false;
   ++stats_.rebuilds;
   stats_.listed_pairs = list_.entries();
@@ -250,6 +253,45 @@ void Simulation::build_lists() {
   fresh.shear.assign(fresh.partner.size(), Vec3::Zero());
   fresh.touching.assign(fresh.partner.size(), 0);
   list_ = std::move(fresh);
+}
+
+void Simulation::select_wall_candidates() {
+  // From the positions at the last rebuild and the walls where they were then, so that a restored
+  // state selects exactly what the uninterrupted run did. A gap of at most one skin: until the next
+  // rebuild neither the particle nor the wall moves more than half a skin.
+  const double skin = settings_.neighbor.skin;
+  const std::size_t walls = walls_.size();
+  wall_candidates_.resize(static_cast<std::size_t>(layout_.count) * walls);
+  parallel_->for_each(layout_.count, [&](std::size_t b) {
+    for (std::size_t w = 0; w < walls; ++w) {
+      const Wall& wall = walls_[w];
+      const std::uint32_t wall_bits = ((1u << wall.slots()) - 1u) << wall.first_slot;
+      std::vector<std::uint32_t>& out = wall_candidates_[b * walls + w];
+      out.clear();
+      std::visit(
+          [&](const auto& shape) {
+            for (std::uint32_t i = layout_.begin(static_cast<int>(b)); i < layout_.end(static_cast<int>(b)); ++i) {
+              if (wall.acts_on_group(particles_.group[i]) &&
+                  shape.within_reach(x_at_build_[i], particles_.radius[i] + skin, wall_shift_at_build_[w])) {
+                out.push_back(i);
+              } else if (wall_touching_[i] & wall_bits) {
+                // Out of reach for a reason other than distance (the particle changed group): no
+                // contact, so no history.
+                for (int k = 0; k < wall.slots(); ++k) wall_shear_[i * wall_slots_ + wall.first_slot + k].setZero();
+                wall_touching_[i] &= ~wall_bits;
+              }
+            }
+          },
+          wall.shape);
+    }
+  });
+}
+
+double Simulation::largest_wall_shift() const {
+  double largest = 0.0;
+  for (std::size_t w = 0; w < walls_.size() && w < wall_shift_at_build_.size(); ++w)
+    largest = std::max(largest, (walls_[w].motion.velocity * time_ - wall_shift_at_build_[w]).norm());
+  return largest;
 }
 
 void Simulation::transfer_history(const NeighborList& old_list, const std::vector<std::uint32_t>& new_to_old,

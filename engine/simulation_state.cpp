@@ -89,6 +89,7 @@ void Simulation::save_state(std::ostream& out) const {
   put_vector(out, driven_origin_);
   put_vector(out, driven_start_);
   put_vector(out, x_at_build_);
+  put_vector(out, wall_shift_at_build_);
   put_vector(out, list_.offset);
   put_vector(out, list_.partner);
   put_vector(out, list_.shear);
@@ -141,6 +142,7 @@ void Simulation::load_state(std::istream& in) {
   get_vector(in, driven_origin_);
   get_vector(in, driven_start_);
   get_vector(in, x_at_build_);
+  get_vector(in, wall_shift_at_build_);
   get_vector(in, list_.offset);
   get_vector(in, list_.partner);
   get_vector(in, list_.shear);
@@ -162,12 +164,14 @@ void Simulation::load_state(std::istream& in) {
   const auto steps_seen = get<std::uint64_t>(in);
   monitor_.restore(std::deque<HealthMonitor::Sample>(window.begin(), window.end()), steps_seen);
   const std::size_t n = p.id.size();
-  if (p.x.size() != n || list_.offset.size() != n + 1 || wall_shear_.size() != n * wall_slots_ || wall_touching_.size() != n || driven_origin_.size() != n || driven_start_.size() != n ||
+  if (p.x.size() != n || x_at_build_.size() != n || list_.offset.size() != n + 1 || wall_shear_.size() != n * wall_slots_ || wall_touching_.size() != n || driven_origin_.size() != n || driven_start_.size() != n ||
       layout_.start.size() != static_cast<std::size_t>(layout_.count) + 1 || layout_.start.back() != n ||
       !std::is_sorted(list_.offset.begin(), list_.offset.end()) || list_.offset.back() != list_.partner.size() ||
       list_.shear.size() != list_.partner.size() || list_.touching.size() != list_.partner.size())
     throw std::runtime_error("state file is inconsistent");
+  if (wall_shift_at_build_.size() != walls_.size()) throw std::runtime_error("state file was written for another set of walls");
   list_.assign_owners();
+  select_wall_candidates();
   tallies_.assign(layout_.count, BlockTally{});
   initialised_ = true;
 }

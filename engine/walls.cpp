@@ -9,11 +9,8 @@ namespace {
 bool within(double h_squared, double radius) { return !(h_squared > radius * radius); }
 }  // namespace
 
-bool PlaneWall::find_contact(const Vec3& x, double radius, const Vec3& displacement, WallContact& out) const {
-  const Vec3 p = point + displacement;
-  const double h = (x - p).dot(normal);
-  // The rim lies in the plane, so nothing within reach is farther than one radius from it.
-  if (std::fabs(h) > radius) return false;
+bool PlaneWall::find_near_contact(const Vec3& x, double radius, double h, const Vec3& displacement,
+                                  WallContact& out) const {
   const Vec3 projection = x - h * normal;
   bool over_hole = false;
   Vec3 rim_point;
@@ -50,9 +47,7 @@ bool PlaneWall::find_contact(const Vec3& x, double radius, const Vec3& displacem
   return true;
 }
 
-bool CylinderWall::find_contact(const Vec3& x, double radius, const Vec3& displacement, WallContact& out) const {
-  const Vec3 rel = x - (axis_point + displacement);
-  const Vec3 radial = rel - rel.dot(axis) * axis;
+bool CylinderWall::find_near_contact(const Vec3& radial, double radius, WallContact& out) const {
   const double rho = radial.norm();
   const double gap = this->radius - rho;  // positive inside
   const bool inside = gap > 0.0;

@@ -5,6 +5,8 @@
 #include "engine/contact_law.hpp"
 #include "engine/particle_store.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <variant>
 #include <vector>
@@ -44,7 +46,20 @@ struct PlaneWall {
   bool hole_open = true;         // a closed hole is solid plane (a silo orifice before the drain)
 
   int slots() const { return hole == Hole::none ? 1 : 2; }
-  bool find_contact(const Vec3& x, double radius, const Vec3& displacement, WallContact& out) const;
+  double height(const Vec3& x, const Vec3& displacement) const { return (x - (point + displacement)).dot(normal); }
+  // Whether a sphere of radius `reach` at x may touch the wall: the rim lies in the plane, so nothing
+  // farther than `reach` from the plane can.
+  bool within_reach(const Vec3& x, double reach, const Vec3& displacement) const {
+    return !(std::fabs(height(x, displacement)) > reach);
+  }
+  bool find_contact(const Vec3& x, double radius, const Vec3& displacement, WallContact& out) const {
+    const double h = height(x, displacement);
+    if (std::fabs(h) > radius) return false;
+    return find_near_contact(x, radius, h, displacement, out);
+  }
+
+ private:
+  bool find_near_contact(const Vec3& x, double radius, double h, const Vec3& displacement, WallContact& out) const;
 };
 
 // A cylinder of radius `radius` about the line through `axis_point` along unit `axis`, touched from
@@ -58,7 +73,29 @@ struct CylinderWall {
   Side side = Side::both;
 
   int slots() const { return 1; }
-  bool find_contact(const Vec3& x, double radius, const Vec3& displacement, WallContact& out) const;
+  Vec3 radial(const Vec3& x, const Vec3& displacement) const {
+    const Vec3 rel = x - (axis_point + displacement);
+    return rel - rel.dot(axis) * axis;
+  }
+  // Whether a sphere of radius `reach` at x may touch the surface, compared in squares so that the
+  // far ones cost no square root. The margin of 1e-9 leaves every case that rounding could decide
+  // either way to the exact test.
+  bool within_reach_radially(const Vec3& radial, double reach) const {
+    const double rho_squared = radial.squaredNorm();
+    const double outer = radius + reach, inner = std::max(radius - reach, 0.0);
+    return !(rho_squared > (1.0 + 1e-9) * outer * outer || rho_squared < (1.0 - 1e-9) * inner * inner);
+  }
+  bool within_reach(const Vec3& x, double reach, const Vec3& displacement) const {
+    return within_reach_radially(radial(x, displacement), reach);
+  }
+  bool find_contact(const Vec3& x, double radius, const Vec3& displacement, WallContact& out) const {
+    const Vec3 r = radial(x, displacement);
+    if (!within_reach_radially(r, radius)) return false;
+    return find_near_contact(r, radius, out);
+  }
+
+ private:
+  bool find_near_contact(const Vec3& radial, double radius, WallContact& out) const;
 };
 
 using WallShape = std::variant<PlaneWall, CylinderWall>;
@@ -74,10 +111,11 @@ struct Wall {
   int first_slot = 0;  // into the per-particle wall history, set by the simulation
 
   int slots() const { return std::visit([](const auto& s) { return s.slots(); }, shape); }
-  bool acts_on(Group g) const {
-    if (!enabled) return false;
+  // Whether the wall touches particles of group g when enabled.
+  bool acts_on_group(Group g) const {
     return g == Group::mobile ? acts_on_mobile : (g == Group::driven ? acts_on_driven : false);
   }
+  bool acts_on(Group g) const { return enabled && acts_on_group(g); }
 };
 
 // Throws std::invalid_argument when a wall's shape or motion is inconsistent (zero normal, rotation

@@ -175,7 +175,7 @@ class CouetteScenario : public ChapterScene {
       set_phase(kShear);
       run.checkpoint();
     }
-    sim.wall(inner_wall_).enabled = true;
+    sim.set_wall_enabled(inner_wall_, true);
     sim.driven_motion() = DrivenMotion{Vec3::Zero(), Vec3::UnitZ(), omega_, Vec3::Zero()};
     if (phase() == kShear) {
       if (config().boolean("measure.write_snapshots")) fs::create_directories(fs::path(output_dir()) / "snapshots");

@@ -144,7 +144,7 @@ class SiloScenario : public ChapterScene {
       set_phase(kDrain);
       spdlog::info("silo: orifice open at t = {:.2f} tau; draining for {} tau", t_open_, config().number("drain.duration"));
     }
-    std::get<PlaneWall>(sim.wall(floor_).shape).hole_open = true;
+    sim.set_hole_open(floor_, true);
     if (phase() == kDrain) {
       if (config().boolean("measure.write_snapshots")) fs::create_directories(fs::path(output_dir()) / "snapshots");
       const double every = config().number("measure.snapshot_every");

@@ -93,5 +93,61 @@ TEST(WallContact, RimPushesAlongTheLineFromTheEdge) {
   EXPECT_NEAR(f.norm(), settings.pair.kn * (0.5 - (centre - Vec3(3.0, 0.0, 0.0)).norm()), 1e-6);
 }
 
+TEST(WallContact, MovingWallReachesParticlesFarBeyondTheSkin) {
+  // Each rebuild lists only the particles within one skin of a wall, so a wall that moves must force
+  // rebuilds itself. A floor moving up at u = 1 meets a sphere at rest 2.5 d above it (the skin is
+  // 0.1 d). In the wall's frame that is a sphere falling at 1 onto a floor at rest, which the scheme
+  // reproduces exactly (Galilean invariance, to rounding), and that collision has e_n = 0.8398
+  // (LAMMPS; within 1e-3 at this phase of contact start), so the sphere leaves at (1 + e_n) u.
+  auto bounce = [](bool wall_moves) {
+    auto settings = hooke_settings();
+    Simulation s(settings);
+    s.particles().add(sphere(1, Vec3(0, 0, 3.00003), wall_moves ? Vec3::Zero() : Vec3(0, 0, -1.0)));
+    Wall floor = plane_wall(Vec3::Zero(), Vec3::UnitZ(), settings.pair, "floor");
+    if (wall_moves) floor.motion.velocity = Vec3(0, 0, 1.0);
+    s.add_wall(floor);
+    s.run(30000);  // contact at t = 2.5 tau, lasting 70 steps
+    if (wall_moves) EXPECT_GT(s.statistics().rebuilds, 40u);  // 2.5 d at one rebuild per half skin
+    return s.particles().v[0].z();
+  };
+  const double moving = bounce(true), resting = bounce(false);
+  EXPECT_NEAR(moving - 1.0, resting, 1e-9);
+  EXPECT_NEAR(moving, 1.0 + 0.8398, 1e-3);
+}
+
+TEST(WallContact, FloorMovingUpCarriesSphereAtStaticOverlap) {
+  // In the frame of a floor rising at u = 0.1 the sphere rests (after its bounces die out, ~1.3 tau)
+  // at the static overlap m g / kn = 5e-6 d, measured from where the floor is at the end of the step.
+  // A wall one step behind the particles would show up as u dt = 1e-5 d more.
+  auto settings = hooke_settings();
+  settings.gravity = Vec3(0, 0, -1);
+  Simulation s(settings);
+  s.particles().add(sphere(1, Vec3(0, 0, 0.5)));
+  Wall floor = plane_wall(Vec3::Zero(), Vec3::UnitZ(), settings.pair, "floor");
+  floor.motion.velocity = Vec3(0, 0, 0.1);
+  s.add_wall(floor);
+  s.run(50000);
+  const double floor_height = 0.1 * s.time();
+  EXPECT_NEAR(0.5 - (s.particles().x[0].z() - floor_height), 1.0 / 2e5, 1e-9);
+}
+
+TEST(WallContact, WallEnabledAfterInitialiseTakesHold) {
+  // Disabled, the floor lets the sphere fall freely (velocity Verlet is exact for constant g:
+  // z drops by g t^2 / 2); enabled, it holds it at the static overlap m g / kn = 5e-6 d.
+  auto settings = hooke_settings();
+  settings.gravity = Vec3(0, 0, -1);
+  Simulation s(settings);
+  s.particles().add(sphere(1, Vec3(0, 0, 0.5)));
+  Wall floor = plane_wall(Vec3::Zero(), Vec3::UnitZ(), settings.pair, "floor");
+  floor.enabled = false;
+  s.add_wall(floor);
+  s.run(100);
+  EXPECT_NEAR(s.particles().x[0].z(), 0.5 - 0.5 * 0.01 * 0.01, 1e-12);
+  EXPECT_THROW(s.wall(0), std::logic_error);  // after initialise() walls change only through setters
+  s.set_wall_enabled(0, true);
+  s.run(20000);
+  EXPECT_NEAR(0.5 - s.particles().x[0].z(), 1.0 / 2e5, 1e-10);
+}
+
 }  // namespace
 }  // namespace sfrdem::testing
