@@ -37,7 +37,7 @@ struct StepHealth {
   std::string overlap_wall;
   Vec3 overlap_position = Vec3::Zero();
   double max_speed_squared = 0.0;
-  std::uint64_t fastest_id = 0;
+  std::uint64_t fastest_id = 0;  // looked up only when the speed is above the monitor's limit
   bool non_finite = false;
   std::uint64_t non_finite_id = 0;
   Vec3 non_finite_position = Vec3::Zero();

@@ -233,22 +233,39 @@ void Simulation::initial_integrate() {
   tallies_.assign(layout_.count, BlockTally{});
   parallel_->for_each(layout_.count, [&](std::size_t b) {
     const std::uint32_t begin = layout_.begin(static_cast<int>(b)), end = layout_.end(static_cast<int>(b));
+    // All particles in one vectorised loop: only mobile ones are kicked and moved (frozen ones carry
+    // no force, and may carry a velocity that their contacts see but that never moves them).
+    // Forces are summed afresh each step; the largest displacement since the last rebuild decides
+    // the next one. Driven particles are placed afterwards.
     double max_disp = 0.0;
-    double turned_for = NAN;
-    Mat3 turn = Mat3::Identity();
+    bool any_driven = false;
+#pragma omp simd reduction(max : max_disp) reduction(| : any_driven)
     for (std::uint32_t i = begin; i < end; ++i) {
       const std::size_t k = 3 * static_cast<std::size_t>(i);
-      if (group[i] == Group::mobile) {
-        if (verlet) {
-          const double dtfm = dtf * inv_mass[i];
-          const double dtirotate = dtfrotate / (radius[i] * radius[i] * mass[i]);
-          for (int a = 0; a < 3; ++a) {
-            v[k + a] += dtfm * f[k + a];
-            omega[k + a] += dtirotate * torque[k + a];
-          }
-        }
-        for (int a = 0; a < 3; ++a) x[k + a] += dt * v[k + a];
-      } else if (group[i] == Group::driven) {
+      const bool moves = group[i] == Group::mobile;
+      const bool kicked = moves & verlet;
+      const bool driven = group[i] == Group::driven;
+      any_driven |= driven;
+      const double dtfm = dtf * inv_mass[i];
+      const double dtirotate = dtfrotate / (radius[i] * radius[i] * mass[i]);
+      double d2 = 0.0;
+      for (int a = 0; a < 3; ++a) {
+        // Whole expressions selected, so that each is rounded as the unconditional update would be.
+        v[k + a] = kicked ? v[k + a] + dtfm * f[k + a] : v[k + a];
+        omega[k + a] = kicked ? omega[k + a] + dtirotate * torque[k + a] : omega[k + a];
+        x[k + a] = moves ? x[k + a] + dt * v[k + a] : x[k + a];
+        f[k + a] = torque[k + a] = 0.0;
+        const double d = x[k + a] - x_built[k + a];
+        d2 += d * d;
+      }
+      max_disp = std::max(max_disp, driven ? 0.0 : d2);
+    }
+    if (any_driven) {
+      double turned_for = NAN;
+      Mat3 turn = Mat3::Identity();
+      for (std::uint32_t i = begin; i < end; ++i) {
+        if (group[i] != Group::driven) continue;
+        const std::size_t k = 3 * static_cast<std::size_t>(i);
         // From the particle's own start, by the whole angle turned since (as LAMMPS fix move does):
         // stepping the rotation would let rounding shrink the radius step after step.
         const double elapsed = time_ + dt - driven_start_[i];
@@ -259,21 +276,16 @@ void Simulation::initial_integrate() {
         const Vec3 arm = turn * (driven_origin_[i] - driven_.centre);
         const Vec3 xn = driven_.centre + arm + elapsed * driven_.velocity;
         const Vec3 vn = spin.cross(arm) + driven_.velocity;
+        double d2 = 0.0;
         for (int a = 0; a < 3; ++a) {
           x[k + a] = xn[a];
           v[k + a] = vn[a];
           omega[k + a] = spin[a];
+          const double d = x[k + a] - x_built[k + a];
+          d2 += d * d;
         }
+        max_disp = std::max(max_disp, d2);
       }
-      // Forces are summed afresh each step; the largest displacement since the last rebuild decides
-      // the next one.
-      double d2 = 0.0;
-      for (int a = 0; a < 3; ++a) {
-        f[k + a] = torque[k + a] = 0.0;
-        const double d = x[k + a] - x_built[k + a];
-        d2 += d * d;
-      }
-      max_disp = std::max(max_disp, d2);
     }
     tallies_[b].max_displacement_squared = max_disp;
   });
@@ -505,54 +517,45 @@ void Simulation::finish_block(const Law& /*pair_law*/, int b, bool update_histor
   const double* __restrict radius = p.radius.data();
   const Group* __restrict group = p.group.data();
   const double drag = settings_.viscous_damping;
+  // One vectorised loop: gravity on all but frozen particles (whose forces are dropped), drag and the
+  // second half kick on mobile ones, and the block's health tallies. Which particle is the fastest
+  // or the first non-finite one is looked up only when it is reported (reduce_health).
   double ke = 0.0, max_speed = 0.0;
-  bool finite = true;
+  bool non_finite = false;
+#pragma omp simd reduction(+ : ke) reduction(max : max_speed) reduction(| : non_finite)
   for (std::uint32_t i = begin; i < end; ++i) {
     const std::size_t k = 3 * static_cast<std::size_t>(i);
-    if (group[i] == Group::frozen) {
-      for (int a = 0; a < 3; ++a) f[k + a] = torque[k + a] = 0.0;
-      continue;
-    }
-    for (int a = 0; a < 3; ++a) f[k + a] += mass[i] * g[a];
-    if (group[i] != Group::mobile) continue;
-    if (drag != 0.0) {
-      const double inertia = kSphereInertiaFactor * mass[i] * radius[i] * radius[i];
-      for (int a = 0; a < 3; ++a) {
-        f[k + a] -= drag * mass[i] * v[k + a];
-        torque[k + a] -= drag * inertia * omega[k + a];
-      }
-    }
-    if (integrate) {
-      const double dtfm = dtf * inv_mass[i];
-      const double dtirotate = dtfrotate / (radius[i] * radius[i] * mass[i]);
-      for (int a = 0; a < 3; ++a) {
-        v[k + a] += dtfm * f[k + a];
-        omega[k + a] += dtirotate * torque[k + a];
-      }
+    const bool frozen = group[i] == Group::frozen;
+    const bool mobile = group[i] == Group::mobile;
+    const double inertia = kSphereInertiaFactor * mass[i] * radius[i] * radius[i];
+    const double dtfm = dtf * inv_mass[i];
+    const double dtirotate = dtfrotate / (radius[i] * radius[i] * mass[i]);
+    const double drag_mass = mobile ? drag * mass[i] : 0.0, drag_inertia = mobile ? drag * inertia : 0.0;
+    for (int a = 0; a < 3; ++a) {
+      f[k + a] = frozen ? 0.0 : f[k + a] + mass[i] * g[a] - drag_mass * v[k + a];
+      torque[k + a] = frozen ? 0.0 : torque[k + a] - drag_inertia * omega[k + a];
+      v[k + a] = mobile & integrate ? v[k + a] + dtfm * f[k + a] : v[k + a];
+      omega[k + a] = mobile & integrate ? omega[k + a] + dtirotate * torque[k + a] : omega[k + a];
     }
     const double v2 = v[k] * v[k] + v[k + 1] * v[k + 1] + v[k + 2] * v[k + 2];
     const double w2 = omega[k] * omega[k] + omega[k + 1] * omega[k + 1] + omega[k + 2] * omega[k + 2];
-    ke += 0.5 * mass[i] * (v2 + kSphereInertiaFactor * radius[i] * radius[i] * w2);
-    if (v2 > max_speed) {
-      max_speed = v2;
-      tally.fastest = i;
-    }
+    ke += mobile ? 0.5 * mass[i] * (v2 + kSphereInertiaFactor * radius[i] * radius[i] * w2) : 0.0;
+    max_speed = std::max(max_speed, mobile ? v2 : 0.0);
     // One test per particle catches a NaN or infinity in position or velocity (it spreads into v2).
-    finite = finite && std::isfinite(x[k] + x[k + 1] + x[k + 2] + v2);
-    if (!finite && !tally.non_finite) {
-      tally.non_finite = true;
-      tally.non_finite_slot = i;
-    }
+    non_finite |= mobile & !std::isfinite(x[k] + x[k + 1] + x[k + 2] + v2);
   }
   tally.kinetic_energy = ke;
   tally.max_speed_squared = max_speed;
+  tally.non_finite = non_finite;
 }
 
 void Simulation::reduce_health() {
   StepHealth h;
   std::uint64_t touching = 0, wall_contacts = 0;
   const BlockTally* worst = nullptr;
-  for (const BlockTally& t : tallies_) {
+  int fastest_block = -1, non_finite_block = -1;
+  for (int b = 0; b < static_cast<int>(tallies_.size()); ++b) {
+    const BlockTally& t = tallies_[b];
     h.kinetic_energy += t.kinetic_energy;
     touching += t.touching;
     wall_contacts += t.wall_contacts;
@@ -562,14 +565,30 @@ void Simulation::reduce_health() {
     }
     if (t.max_speed_squared > h.max_speed_squared) {
       h.max_speed_squared = t.max_speed_squared;
-      h.fastest_id = particles_.id[t.fastest];
+      fastest_block = b;
     }
     if (t.non_finite && !h.non_finite) {
       h.non_finite = true;
-      h.non_finite_id = particles_.id[t.non_finite_slot];
-      h.non_finite_position = particles_.x[t.non_finite_slot];
+      non_finite_block = b;
     }
   }
+  // Which particle it is, only when the monitor will report it: a search through one block.
+  const auto& p = particles_;
+  auto speed_squared = [&](std::uint32_t i) { return p.v[i].squaredNorm(); };
+  const double speed_limit = monitor_.limits().max_speed;
+  if (fastest_block >= 0 && h.max_speed_squared > speed_limit * speed_limit)
+    for (std::uint32_t i = layout_.begin(fastest_block); i < layout_.end(fastest_block); ++i)
+      if (p.group[i] == Group::mobile && speed_squared(i) == h.max_speed_squared) {
+        h.fastest_id = p.id[i];
+        break;
+      }
+  if (non_finite_block >= 0)
+    for (std::uint32_t i = layout_.begin(non_finite_block); i < layout_.end(non_finite_block); ++i)
+      if (p.group[i] == Group::mobile && !std::isfinite(p.x[i].sum() + speed_squared(i))) {
+        h.non_finite_id = p.id[i];
+        h.non_finite_position = p.x[i];
+        break;
+      }
   if (worst) {
     h.overlap_id_i = particles_.id[worst->overlap_i];
     h.overlap_position = particles_.x[worst->overlap_i];

@@ -173,9 +173,7 @@ class Simulation {
     std::uint32_t overlap_i = 0, overlap_j = 0;
     int overlap_wall = -1;  // >= 0: the overlap was against this wall
     double max_speed_squared = 0.0;
-    std::uint32_t fastest = 0;
     bool non_finite = false;
-    std::uint32_t non_finite_slot = 0;
     double kinetic_energy = 0.0;
     std::uint64_t touching = 0;
     std::uint64_t wall_contacts = 0;

@@ -107,7 +107,9 @@ TEST(WallContact, MovingWallReachesParticlesFarBeyondTheSkin) {
     if (wall_moves) floor.motion.velocity = Vec3(0, 0, 1.0);
     s.add_wall(floor);
     s.run(30000);  // contact at t = 2.5 tau, lasting 70 steps
-    if (wall_moves) EXPECT_GT(s.statistics().rebuilds, 40u);  // 2.5 d at one rebuild per half skin
+    if (wall_moves) {
+      EXPECT_GT(s.statistics().rebuilds, 40u);  // 2.5 d at one rebuild per half skin
+    }
     return s.particles().v[0].z();
   };
   const double moving = bounce(true), resting = bounce(false);
