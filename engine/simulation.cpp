@@ -336,25 +336,39 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
   batch.size = 0;
 
   // Runs the contact law over the batch and scatters forces, torques and histories back.
+  // The batch is in list order, so consecutive pairs mostly share their owner: its force and torque
+  // stay in registers for the run (a pair's partner is never its owner, so nothing else writes them
+  // meanwhile) and every sum is formed in the same order as one pair at a time.
   auto flush = [&] {
     batch.compute<Law, kUpdateHistory>(law.c, dt);
+    if (batch.size == 0) return;
+    std::uint32_t owner_slot = batch.owner[0];
+    Vec3 f_owner = f[owner_slot], torque_owner = torque[owner_slot];
     for (int k = 0; k < batch.size; ++k) {
       const std::uint32_t i = batch.owner[k], j = batch.partner[k], e = batch.entry[k];
+      if (i != owner_slot) {
+        f[owner_slot] = f_owner;
+        torque[owner_slot] = torque_owner;
+        owner_slot = i;
+        f_owner = f[i];
+        torque_owner = torque[i];
+      }
       const Vec3 force(batch.f1[k], batch.f2[k], batch.f3[k]);
       const Vec3 arm(batch.a1[k], batch.a2[k], batch.a3[k]);
-      f[i] += force;
-      torque[i] -= radius[i] * arm;
+      const double ri = batch.ri[k], rj = batch.rj[k];
+      f_owner += force;
+      torque_owner -= ri * arm;
       if (batch.image[k]) {
         const ImageTransform& t = transforms[batch.image[k]];
         f[j] -= t.unrotate(force);
-        torque[j] -= radius[j] * t.unrotate(arm);
+        torque[j] -= rj * t.unrotate(arm);
       } else {
         f[j] -= force;
-        torque[j] -= radius[j] * arm;
+        torque[j] -= rj * arm;
       }
       shear[e] = Vec3(batch.s1[k], batch.s2[k], batch.s3[k]);
       // Overlap as a fraction of the smaller diameter, divided out only when a new largest is found.
-      const double smaller_diameter = 2.0 * std::min(radius[i], radius[j]);
+      const double smaller_diameter = 2.0 * std::min(ri, rj);
       if (batch.overlap[k] > max_fraction * smaller_diameter) {
         max_fraction = batch.overlap[k] / smaller_diameter;
         tally.overlap_i = i;
@@ -362,6 +376,8 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
         tally.overlap_wall = -1;
       }
     }
+    f[owner_slot] = f_owner;
+    torque[owner_slot] = torque_owner;
     touching_count += static_cast<std::uint64_t>(batch.size);
     batch.size = 0;
   };
