@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <stdexcept>
+#include <vector>
 
 namespace sfrdem {
 
@@ -37,14 +38,41 @@ void Parallel::for_each(std::size_t n, const std::function<void(std::size_t)>& t
   for (long k = 0; k < count; ++k) task(static_cast<std::size_t>(k));
 }
 
+void Parallel::run_blocks_in_order(const BlockLayout& layout, const std::function<void(int)>& pairs,
+                                   const std::function<void(int)>& finish) {
+  // One thread, in an order that works along the blocks, so that a block's data is still in cache
+  // when its odd neighbour and its finishing task come: each even block's pairs, then the odd block
+  // below (both its even neighbours are done), then every finishing task that has become ready. Each
+  // block receives its pair forces in the same order as in the task graph (its even pair task first),
+  // so the bits do not depend on the thread count.
+  const int count = layout.count;
+  std::vector<char> paired(count, 0), finished(count, 0);
+  auto try_finish = [&](int b) {
+    const int p = layout.previous(b);
+    if (b < 0 || finished[b] || !paired[b] || (p >= 0 && !paired[p])) return;
+    finish(b);
+    finished[b] = 1;
+  };
+  auto run_pairs = [&](int b) {
+    pairs(b);
+    paired[b] = 1;
+    try_finish(b);
+    try_finish(layout.next(b));
+  };
+  for (int b = 0; b < count; b += 2) {
+    run_pairs(b);
+    if (b >= 1) run_pairs(b - 1);
+  }
+  for (int b = 1; b < count; b += 2)
+    if (!paired[b]) run_pairs(b);
+  for (int b = 0; b < count; ++b) try_finish(b);
+}
+
 void Parallel::run_blocks(const BlockLayout& layout, const std::function<void(int)>& pairs,
                           const std::function<void(int)>& finish) {
   const int count = layout.count;
   if (threads_ == 1 || count == 1) {
-    // The order the graph guarantees: even pair tasks, odd pair tasks, then the finishing tasks.
-    for (int b = 0; b < count; b += 2) pairs(b);
-    for (int b = 1; b < count; b += 2) pairs(b);
-    for (int b = 0; b < count; ++b) finish(b);
+    run_blocks_in_order(layout, pairs, finish);
     return;
   }
   if (runtime_ == ThreadRuntime::tbb) {

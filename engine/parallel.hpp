@@ -37,6 +37,9 @@ class Parallel {
                   const std::function<void(int)>& finish);
 
  private:
+  void run_blocks_in_order(const BlockLayout& layout, const std::function<void(int)>& pairs,
+                           const std::function<void(int)>& finish);
+
   int threads_;
   ThreadRuntime runtime_;
   std::unique_ptr<StepGraph> graph_;  // oneTBB only
