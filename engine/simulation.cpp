@@ -18,6 +18,22 @@ double process_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// Squared gap to contact of a chunk of listed pairs (negative: touching), as if every partner were
+// seen directly. Scalar on purpose: the coordinates are scattered, and gathering them into vectors
+// (what the compiler does unasked) measured 5 % slower on the chute benchmark than plain loads.
+__attribute__((optimize("no-tree-vectorize"))) void chunk_gaps(const std::uint32_t* __restrict owner,
+                                                                 const std::uint32_t* __restrict partner, std::uint32_t n,
+                                                                 const double* __restrict xd,
+                                                                 const double* __restrict radius, double* __restrict gap) {
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const double* xi = xd + 3 * static_cast<std::size_t>(owner[k]);
+    const double* xj = xd + 3 * static_cast<std::size_t>(partner[k] & NeighborList::kIndexMask);
+    const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+    const double radsum = radius[owner[k]] + radius[partner[k] & NeighborList::kIndexMask];
+    gap[k] = dx * dx + dy * dy + dz * dz - radsum * radsum;
+  }
+}
+
 }  // namespace
 
 Integrator parse_integrator(const std::string& name) {
@@ -421,8 +437,8 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
   };
 
   // The block's entries in chunks, as one flat list: most rows hold only a few entries, so a loop per
-  // owner would spend its time starting and ending. A vectorised pass computes every gap (as if the
-  // partner were seen directly), then the touching pairs and the few seen through an image are
+  // owner would spend its time starting and ending. One pass computes every gap (as if the partner
+  // were seen directly), then the touching pairs and the few seen through an image are
   // visited in entry order, so that the summation order is fixed by the lists alone.
   constexpr std::uint32_t kChunk = 256;
   alignas(64) double gap[kChunk];
@@ -430,15 +446,7 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
   const std::uint32_t entries_end = offset[layout_.end(b)];
   for (std::uint32_t start = offset[layout_.begin(b)]; start < entries_end; start += kChunk) {
     const std::uint32_t n = std::min(kChunk, entries_end - start);
-#pragma omp simd
-    for (std::uint32_t k = 0; k < n; ++k) {
-      // Signed 32-bit slots (below 2^27, so 3 j fits) let the compiler gather with 32-bit indices.
-      const std::int32_t i = static_cast<std::int32_t>(owner[start + k]);
-      const std::int32_t j = static_cast<std::int32_t>(partner[start + k] & NeighborList::kIndexMask);
-      const double dx = xd[3 * i] - xd[3 * j], dy = xd[3 * i + 1] - xd[3 * j + 1], dz = xd[3 * i + 2] - xd[3 * j + 2];
-      const double radsum = radius[i] + radius[j];
-      gap[k] = dx * dx + dy * dy + dz * dz - radsum * radsum;
-    }
+    chunk_gaps(owner + start, partner + start, n, xd, radius, gap);
     // Which pairs touch is unpredictable (half of them in a dense packing), so the entries to visit
     // are listed without branches; a direct pair that stopped touching (rare) clears its history.
     std::uint32_t visits = 0;
