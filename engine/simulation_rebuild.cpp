@@ -247,11 +247,19 @@ void Simulation::build_lists() {
   NeighborList fresh;
   fresh.offset.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) fresh.offset[i + 1] = fresh.offset[i] + count[i];
-  fresh.partner.reserve(fresh.offset[n]);
-  for (const auto& part : partners) fresh.partner.insert(fresh.partner.end(), part.begin(), part.end());
-  fresh.assign_owners();
-  fresh.shear.assign(fresh.partner.size(), Vec3::Zero());
-  fresh.touching.assign(fresh.partner.size(), 0);
+  const std::size_t entries = fresh.offset[n];
+  fresh.partner.resize(entries);
+  fresh.owner.resize(entries);
+  fresh.shear.resize(entries);  // Eigen vectors: not initialised here, but below, block by block
+  fresh.touching.assign(entries, 0);
+  parallel_->for_each(layout_.count, [&](std::size_t bk) {
+    const int b = static_cast<int>(bk);
+    const std::uint32_t first = fresh.offset[layout_.begin(b)];
+    std::copy(partners[b].begin(), partners[b].end(), fresh.partner.begin() + first);
+    for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i)
+      std::fill(fresh.owner.begin() + fresh.offset[i], fresh.owner.begin() + fresh.offset[i + 1], i);
+    std::fill(fresh.shear.begin() + first, fresh.shear.begin() + fresh.offset[layout_.end(b)], Vec3::Zero());
+  });
   list_ = std::move(fresh);
 }
 
