@@ -18,6 +18,8 @@ class CellGrid {
   const std::array<int, 3>& dims() const { return n_; }
   int index(int ix, int iy, int iz) const { return ix + n_[0] * (iy + n_[1] * iz); }
   void coordinates(int cell, int& ix, int& iy, int& iz) const;
+  // Upper edge along `axis` of the cells with coordinate k on that axis.
+  double upper_edge(int axis, int k) const { return lo_[axis] + (k + 1) / inv_size_; }
 
   // Entries are given in order; fill() groups them by cell and keeps that order within each cell.
   void fill(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& packed);

@@ -189,6 +189,12 @@ void Simulation::build_lists() {
   std::vector<std::vector<std::uint32_t>> partners(layout_.count);
   std::vector<std::uint32_t> count(n, 0);
   const auto dims = grid_.dims();
+  // Cells holding images, whose ownership does not follow the slot order (see below).
+  std::vector<std::uint8_t> cell_has_images(grid_.cell_count(), 0);
+  for (std::size_t c = 0; c < grid_.cell_count(); ++c)
+    for (std::uint32_t e = grid_.cell_begin(static_cast<int>(c)); e < grid_.cell_end(static_cast<int>(c)); ++e)
+      cell_has_images[c] |= NeighborList::image_of(grid_.packed(e)) != 0;
+  const int block_axis = layout_.coordinate == BlockCoordinate::radial ? -1 : static_cast<int>(layout_.coordinate);
   parallel_->for_each(layout_.count, [&](std::size_t bk) {
     const int b = static_cast<int>(bk);
     // Pairs owned by block b: a later slot of b itself, or any slot of the next block. Blocks are
@@ -198,6 +204,22 @@ void Simulation::build_lists() {
     const std::uint32_t block_end = layout_.end(b);
     const std::uint32_t upper = next == b + 1 ? layout_.end(next) : block_end;
     const std::uint32_t wrap_begin = next == 0 ? layout_.begin(0) : 0, wrap_end = next == 0 ? layout_.end(0) : 0;
+    // Half a stencil where it can be: within a block slots follow the cell index, so a cell before
+    // i's own holds no later slot of i's block. Such a cell can hold a partner i owns only through an
+    // image or from the next block, whose particles lie beyond the block's upper face along the block
+    // axis (the wrap-around to block 0 is seen through images only). A cell that reaches no further
+    // than the face along that axis and holds no image is skipped. With a radial (wedge) block
+    // coordinate every cell is scanned.
+    const bool next_is_direct = next == b + 1;
+    const double upper_face = layout_.lo + (b + 1) * layout_.width;
+    auto may_own_from = [&](int x, int y, int z) {
+      if (cell_has_images[grid_.index(x, y, z)]) return true;
+      if (!next_is_direct) return false;
+      if (block_axis < 0) return true;
+      const int k = block_axis == 0 ? x : (block_axis == 1 ? y : z);
+      const double edge = grid_.upper_edge(block_axis, k);
+      return edge + 1e-6 * (std::fabs(edge) + std::fabs(upper_face) + 1.0) >= upper_face;
+    };
     auto& out = partners[b];
     out.clear();
     std::vector<std::uint32_t> kept;
@@ -210,29 +232,47 @@ void Simulation::build_lists() {
       const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, dims[0] - 1);
       const int y0 = std::max(cy - 1, 0), y1 = std::min(cy + 1, dims[1] - 1);
       const int z0 = std::max(cz - 1, 0), z1 = std::min(cz + 1, dims[2] - 1);
-      std::size_t candidates = 0;
-      for (int z = z0; z <= z1; ++z)
-        for (int y = y0; y <= y1; ++y)
-          candidates += grid_.cell_end(grid_.index(x1, y, z)) - grid_.cell_begin(grid_.index(x0, y, z));
-      kept.resize(candidates);
-      std::size_t n = 0;
+      // The runs of cells to scan: the cells along x are consecutive, so a run of them is one
+      // contiguous range of entries. Forward runs whole; i's own run from the first cell that may
+      // hold an owned partner; backward runs cell by cell.
+      std::uint32_t run_first[12], run_last[12];
+      int runs = 0;
+      auto add = [&](int xa, int xb, int y, int z) {
+        run_first[runs] = grid_.cell_begin(grid_.index(xa, y, z));
+        run_last[runs++] = grid_.cell_end(grid_.index(xb, y, z));
+      };
       for (int z = z0; z <= z1; ++z)
         for (int y = y0; y <= y1; ++y) {
-          // The three cells along x are consecutive: one contiguous run of entries. The tests are
-          // combined without branches, since which candidates pass is unpredictable.
-          const std::uint32_t run_end = grid_.cell_end(grid_.index(x1, y, z));
-          for (std::uint32_t e = grid_.cell_begin(grid_.index(x0, y, z)); e < run_end; ++e) {
-            const std::uint32_t packed = grid_.packed(e);
-            const std::uint32_t j = NeighborList::slot_of(packed);
-            // Each pair once: a later slot of block b, or any slot of the next block (blocks are
-            // contiguous slot ranges; unsigned wrap-around makes each range test one comparison).
-            const bool owned = (j - i - 1u < upper - i - 1u) | (j - wrap_begin < wrap_end - wrap_begin);
-            const bool excluded = exclude & rigid_i & (p.group[j] != Group::mobile);
-            const double cut = ri + p.radius[j] + skin;
-            const bool close = (xi - grid_.position(e)).squaredNorm() < cut * cut;
-            kept[n] = packed;
-            n += owned & !excluded & close;
+          if ((z > cz) | ((z == cz) & (y > cy))) {
+            add(x0, x1, y, z);
+          } else if ((z == cz) & (y == cy)) {
+            add(x0 < cx && may_own_from(x0, y, z) ? x0 : cx, x1, y, z);
+          } else {
+            int xa = x0;
+            while (xa <= x1 && !may_own_from(xa, y, z)) ++xa;  // cells further along x reach further
+            if (xa <= x1 && (block_axis == 0 || xa == x0)) add(xa, x1, y, z);
+            else if (xa <= x1)
+              for (int x = xa; x <= x1; ++x)
+                if (may_own_from(x, y, z)) add(x, x, y, z);
           }
+        }
+      std::size_t candidates = 0;
+      for (int r = 0; r < runs; ++r) candidates += run_last[r] - run_first[r];
+      kept.resize(candidates);
+      std::size_t n = 0;
+      // The tests are combined without branches, since which candidates pass is unpredictable.
+      for (int r = 0; r < runs; ++r)
+        for (std::uint32_t e = run_first[r]; e < run_last[r]; ++e) {
+          const std::uint32_t packed = grid_.packed(e);
+          const std::uint32_t j = NeighborList::slot_of(packed);
+          // Each pair once: a later slot of block b, or any slot of the next block (blocks are
+          // contiguous slot ranges; unsigned wrap-around makes each range test one comparison).
+          const bool owned = (j - i - 1u < upper - i - 1u) | (j - wrap_begin < wrap_end - wrap_begin);
+          const bool excluded = exclude & rigid_i & (p.group[j] != Group::mobile);
+          const double cut = ri + p.radius[j] + skin;
+          const bool close = (xi - grid_.position(e)).squaredNorm() < cut * cut;
+          kept[n] = packed;
+          n += owned & !excluded & close;
         }
       // Direct partners first, then those seen through images.
       const std::size_t before = out.size();
