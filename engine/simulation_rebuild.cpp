@@ -234,8 +234,9 @@ void Simulation::build_lists() {
       const int z0 = std::max(cz - 1, 0), z1 = std::min(cz + 1, dims[2] - 1);
       // The runs of cells to scan: the cells along x are consecutive, so a run of them is one
       // contiguous range of entries. Forward runs whole; i's own run from the first cell that may
-      // hold an owned partner; backward runs cell by cell.
-      std::uint32_t run_first[12], run_last[12];
+      // hold an owned partner; a backward run from its first such cell when the block axis is x
+      // (cells further along x reach further), else only its cells that may (at most 27 in all).
+      std::uint32_t run_first[27], run_last[27];
       int runs = 0;
       auto add = [&](int xa, int xb, int y, int z) {
         run_first[runs] = grid_.cell_begin(grid_.index(xa, y, z));
@@ -249,7 +250,7 @@ void Simulation::build_lists() {
             add(x0 < cx && may_own_from(x0, y, z) ? x0 : cx, x1, y, z);
           } else {
             int xa = x0;
-            while (xa <= x1 && !may_own_from(xa, y, z)) ++xa;  // cells further along x reach further
+            while (xa <= x1 && !may_own_from(xa, y, z)) ++xa;
             if (xa <= x1 && (block_axis == 0 || xa == x0)) add(xa, x1, y, z);
             else if (xa <= x1)
               for (int x = xa; x <= x1; ++x)
