@@ -25,7 +25,7 @@ class NeighborList {
 
   std::vector<std::uint32_t> offset{0};  // size particles + 1
   // The owner slot of every entry (the row it is in): the pair pass runs over a block's entries as
-  // one flat vectorised loop, where most rows hold only a few entries.
+  // one flat loop, where most rows hold only a few entries.
   std::vector<std::uint32_t> owner;
   std::vector<std::uint32_t> partner;
   std::vector<Vec3> shear;               // tangential history per entry
