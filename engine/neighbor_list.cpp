@@ -11,8 +11,11 @@ std::size_t NeighborList::touching_count() const {
 
 void NeighborList::assign_owners() {
   owner.resize(entries());
-  for (std::uint32_t i = 0; i + 1 < offset.size(); ++i)
-    std::fill(owner.begin() + offset[i], owner.begin() + offset[i + 1], i);
+  assign_owners(0, static_cast<std::uint32_t>(particles()));
+}
+
+void NeighborList::assign_owners(std::uint32_t first, std::uint32_t last) {
+  for (std::uint32_t i = first; i < last; ++i) std::fill(owner.begin() + offset[i], owner.begin() + offset[i + 1], i);
 }
 
 std::size_t NeighborList::bytes() const {

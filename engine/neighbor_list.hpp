@@ -34,8 +34,10 @@ class NeighborList {
   std::size_t particles() const { return offset.size() - 1; }
   std::size_t entries() const { return partner.size(); }
   std::size_t touching_count() const;
-  // Fills `owner` from `offset`.
+  // Fills `owner` from `offset`, for the rows [first, last) (every row by default); `owner` must
+  // already hold one element per entry when a range is given.
   void assign_owners();
+  void assign_owners(std::uint32_t first, std::uint32_t last);
   std::size_t bytes() const;
 };
 

@@ -26,10 +26,11 @@ __attribute__((optimize("no-tree-vectorize"))) void chunk_gaps(const std::uint32
                                                                  const double* __restrict xd,
                                                                  const double* __restrict radius, double* __restrict gap) {
   for (std::uint32_t k = 0; k < n; ++k) {
-    const double* xi = xd + 3 * static_cast<std::size_t>(owner[k]);
-    const double* xj = xd + 3 * static_cast<std::size_t>(partner[k] & NeighborList::kIndexMask);
+    const std::size_t i = owner[k], j = partner[k] & NeighborList::kIndexMask;
+    const double* xi = xd + 3 * i;
+    const double* xj = xd + 3 * j;
     const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
-    const double radsum = radius[owner[k]] + radius[partner[k] & NeighborList::kIndexMask];
+    const double radsum = radius[i] + radius[j];
     gap[k] = dx * dx + dy * dy + dz * dz - radsum * radsum;
   }
 }
@@ -488,7 +489,7 @@ void Simulation::finish_block(const Law& /*pair_law*/, int b, bool update_histor
     const Wall& wall = walls_[w];
     const Law law{wall.coefficients};
     const Vec3 displacement = wall.motion.velocity * time_;
-    const std::uint32_t wall_bits = ((1u << wall.slots()) - 1u) << wall.first_slot;
+    const std::uint32_t wall_bits = wall.history_bits();
     const std::vector<std::uint32_t>& candidates = wall_candidates_[b * walls_.size() + w];
     std::visit(
         [&](const auto& shape) {
@@ -499,10 +500,7 @@ void Simulation::finish_block(const Law& /*pair_law*/, int b, bool update_histor
             std::uint32_t& bits = wall_touching_[i];
             WallContact contact;
             if (!wall.enabled || !shape.find_contact(p.x[i], p.radius[i], displacement, contact)) {
-              if (bits & wall_bits) {
-                for (int s = 0; s < shape.slots(); ++s) history[s].setZero();
-                bits &= ~wall_bits;
-              }
+              forget_wall_history(i, wall_bits);
               continue;
             }
             const std::uint32_t bit = 1u << (wall.first_slot + contact.slot);
@@ -600,12 +598,14 @@ void Simulation::reduce_health() {
   const auto& p = particles_;
   auto speed_squared = [&](std::uint32_t i) { return p.v[i].squaredNorm(); };
   const double speed_limit = monitor_.limits().max_speed;
-  if (fastest_block >= 0 && h.max_speed_squared > speed_limit * speed_limit)
+  if (fastest_block >= 0 && h.max_speed_squared > speed_limit * speed_limit) {
+    double fastest = -1.0;
     for (std::uint32_t i = layout_.begin(fastest_block); i < layout_.end(fastest_block); ++i)
-      if (p.group[i] == Group::mobile && speed_squared(i) == h.max_speed_squared) {
+      if (p.group[i] == Group::mobile && speed_squared(i) > fastest) {
+        fastest = speed_squared(i);
         h.fastest_id = p.id[i];
-        break;
       }
+  }
   if (non_finite_block >= 0)
     for (std::uint32_t i = layout_.begin(non_finite_block); i < layout_.end(non_finite_block); ++i)
       if (p.group[i] == Group::mobile && !std::isfinite(p.x[i].sum() + speed_squared(i))) {

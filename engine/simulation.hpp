@@ -13,6 +13,8 @@
 #include "engine/run_statistics.hpp"
 #include "engine/walls.hpp"
 
+#include <bit>
+
 #include <functional>
 #include <iosfwd>
 #include <memory>
@@ -142,6 +144,15 @@ class Simulation {
                         const std::vector<std::uint8_t>& remap_code);
   void build_lists();
   void select_wall_candidates();
+  // Clears particle i's histories in the slots of `wall_bits` (a wall's Wall::history_bits()); a
+  // no-op, reading one mask, when it holds none there.
+  void forget_wall_history(std::uint32_t i, std::uint32_t wall_bits) {
+    std::uint32_t& bits = wall_touching_[i];
+    if (!(bits & wall_bits)) return;
+    for (int s = std::countr_zero(wall_bits); s < 32 && ((wall_bits >> s) & 1u); ++s)
+      wall_shear_[std::size_t{i} * wall_slots_ + s].setZero();
+    bits &= ~wall_bits;
+  }
   double largest_wall_shift() const;
   void reduce_health();
 

@@ -297,8 +297,7 @@ void Simulation::build_lists() {
     const int b = static_cast<int>(bk);
     const std::uint32_t first = fresh.offset[layout_.begin(b)];
     std::copy(partners[b].begin(), partners[b].end(), fresh.partner.begin() + first);
-    for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i)
-      std::fill(fresh.owner.begin() + fresh.offset[i], fresh.owner.begin() + fresh.offset[i + 1], i);
+    fresh.assign_owners(layout_.begin(b), layout_.end(b));
     std::fill(fresh.shear.begin() + first, fresh.shear.begin() + fresh.offset[layout_.end(b)], Vec3::Zero());
   });
   list_ = std::move(fresh);
@@ -314,7 +313,7 @@ void Simulation::select_wall_candidates() {
   parallel_->for_each(layout_.count, [&](std::size_t b) {
     for (std::size_t w = 0; w < walls; ++w) {
       const Wall& wall = walls_[w];
-      const std::uint32_t wall_bits = ((1u << wall.slots()) - 1u) << wall.first_slot;
+      const std::uint32_t wall_bits = wall.history_bits();
       std::vector<std::uint32_t>& out = wall_candidates_[b * walls + w];
       out.clear();
       std::visit(
@@ -323,11 +322,10 @@ void Simulation::select_wall_candidates() {
               if (wall.acts_on_group(particles_.group[i]) &&
                   shape.within_reach(x_at_build_[i], particles_.radius[i] + skin, wall_shift_at_build_[w])) {
                 out.push_back(i);
-              } else if (wall_touching_[i] & wall_bits) {
+              } else {
                 // Out of reach for a reason other than distance (the particle changed group): no
                 // contact, so no history.
-                for (int k = 0; k < wall.slots(); ++k) wall_shear_[i * wall_slots_ + wall.first_slot + k].setZero();
-                wall_touching_[i] &= ~wall_bits;
+                forget_wall_history(i, wall_bits);
               }
             }
           },
@@ -338,7 +336,7 @@ void Simulation::select_wall_candidates() {
 
 double Simulation::largest_wall_shift() const {
   double largest = 0.0;
-  for (std::size_t w = 0; w < walls_.size() && w < wall_shift_at_build_.size(); ++w)
+  for (std::size_t w = 0; w < walls_.size(); ++w)
     largest = std::max(largest, (walls_[w].motion.velocity * time_ - wall_shift_at_build_[w]).norm());
   return largest;
 }

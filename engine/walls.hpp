@@ -111,6 +111,8 @@ struct Wall {
   int first_slot = 0;  // into the per-particle wall history, set by the simulation
 
   int slots() const { return std::visit([](const auto& s) { return s.slots(); }, shape); }
+  // The wall's bits in a particle's wall-history mask (one per history slot).
+  std::uint32_t history_bits() const { return ((1u << slots()) - 1u) << first_slot; }
   // Whether the wall touches particles of group g when enabled.
   bool acts_on_group(Group g) const {
     return g == Group::mobile ? acts_on_mobile : (g == Group::driven ? acts_on_driven : false);
