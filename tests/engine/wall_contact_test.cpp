@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 namespace sfrdem::testing {
 namespace {
@@ -26,14 +27,22 @@ TEST(WallContact, SlidingSphereEndsRollingAtFiveSevenths) {
   EXPECT_NEAR(spin, 5.0 / 7.0, 4e-3);
 }
 
-TEST(WallContact, RestingSphereOverlapsFloorByWeightOverStiffness) {
-  // Hooke: delta = m g / kn = 5e-6 d (LAMMPS: z = 0.499995). The damping settles the oscillation
-  // within a few tenths of tau (e-folding time 2/gamma_n = 0.04 tau).
+// A sphere just touching a Hooke floor at z = 0 under gravity; `adjust` sets the floor's motion or state.
+Simulation sphere_on_floor(const std::function<void(Wall&)>& adjust = [](Wall&) {}) {
   auto settings = hooke_settings();
   settings.gravity = Vec3(0, 0, -1);
   Simulation s(settings);
   s.particles().add(sphere(1, Vec3(0, 0, 0.5)));
-  s.add_wall(plane_wall(Vec3::Zero(), Vec3::UnitZ(), settings.pair, "floor"));
+  Wall floor = plane_wall(Vec3::Zero(), Vec3::UnitZ(), settings.pair, "floor");
+  adjust(floor);
+  s.add_wall(floor);
+  return s;
+}
+
+TEST(WallContact, RestingSphereOverlapsFloorByWeightOverStiffness) {
+  // Hooke: delta = m g / kn = 5e-6 d (LAMMPS: z = 0.499995). The damping settles the oscillation
+  // within a few tenths of tau (e-folding time 2/gamma_n = 0.04 tau).
+  Simulation s = sphere_on_floor();
   s.run(10000);
   EXPECT_NEAR(0.5 - s.particles().x[0].z(), 1.0 / 2e5, 1e-10);
 }
@@ -120,29 +129,18 @@ TEST(WallContact, MovingWallReachesParticlesFarBeyondTheSkin) {
 TEST(WallContact, FloorMovingUpCarriesSphereAtStaticOverlap) {
   // In the frame of a floor rising at u = 0.1 the sphere rests (after its bounces die out, ~1.3 tau)
   // at the static overlap m g / kn = 5e-6 d, measured from where the floor is at the end of the step.
-  // A wall one step behind the particles would show up as u dt = 1e-5 d more.
-  auto settings = hooke_settings();
-  settings.gravity = Vec3(0, 0, -1);
-  Simulation s(settings);
-  s.particles().add(sphere(1, Vec3(0, 0, 0.5)));
-  Wall floor = plane_wall(Vec3::Zero(), Vec3::UnitZ(), settings.pair, "floor");
-  floor.motion.velocity = Vec3(0, 0, 0.1);
-  s.add_wall(floor);
+  // A wall one step behind the particles would show up as u dt = 1e-5 d more. Measured: within
+  // 2e-16 of m g / kn from 2 tau on (rounding of coordinates of order 1), so 1e-12 is ample.
+  Simulation s = sphere_on_floor([](Wall& floor) { floor.motion.velocity = Vec3(0, 0, 0.1); });
   s.run(50000);
   const double floor_height = 0.1 * s.time();
-  EXPECT_NEAR(0.5 - (s.particles().x[0].z() - floor_height), 1.0 / 2e5, 1e-9);
+  EXPECT_NEAR(0.5 - (s.particles().x[0].z() - floor_height), 1.0 / 2e5, 1e-12);
 }
 
 TEST(WallContact, WallEnabledAfterInitialiseTakesHold) {
   // Disabled, the floor lets the sphere fall freely (velocity Verlet is exact for constant g:
   // z drops by g t^2 / 2); enabled, it holds it at the static overlap m g / kn = 5e-6 d.
-  auto settings = hooke_settings();
-  settings.gravity = Vec3(0, 0, -1);
-  Simulation s(settings);
-  s.particles().add(sphere(1, Vec3(0, 0, 0.5)));
-  Wall floor = plane_wall(Vec3::Zero(), Vec3::UnitZ(), settings.pair, "floor");
-  floor.enabled = false;
-  s.add_wall(floor);
+  Simulation s = sphere_on_floor([](Wall& floor) { floor.enabled = false; });
   s.run(100);
   EXPECT_NEAR(s.particles().x[0].z(), 0.5 - 0.5 * 0.01 * 0.01, 1e-12);
   EXPECT_THROW(s.wall(0), std::logic_error);  // after initialise() walls change only through setters
