@@ -13,7 +13,9 @@ struct RunStatistics {
   // sharing the cores do not inflate, as they inflate wall time.
   double cpu_seconds = 0.0;
   double rebuild_seconds = 0.0;
-  double integrate_seconds = 0.0;     // the first half of the step (kick, drift, clearing forces)
+  // The first half of the step (kick, drift, clearing forces); inside run() every step but the first
+  // does it in the force pass of the step before, which counts it there.
+  double integrate_seconds = 0.0;
   double force_seconds = 0.0;         // pairs, walls, gravity and the second half kick
   std::uint64_t touching_pairs = 0;   // at the last step
   std::uint64_t listed_pairs = 0;     // at the last rebuild

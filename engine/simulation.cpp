@@ -200,14 +200,17 @@ void Simulation::evaluate_forces() {
 }
 
 void Simulation::run(std::uint64_t steps) {
-  for (std::uint64_t k = 0; k < steps; ++k) step();
+  for (std::uint64_t k = 0; k < steps; ++k) advance(/*begin_next=*/k + 1 < steps);
 }
 
-void Simulation::step() {
+void Simulation::step() { advance(/*begin_next=*/false); }
+
+void Simulation::advance(bool begin_next) {
   if (!initialised_) initialise();
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = process_cpu_seconds();
-  initial_integrate();
+  if (!next_begun_) initial_integrate();
+  next_begun_ = false;
   // The clock moves to the end of the step with the positions, so that walls stand where they are at
   // that time during the force pass (as LAMMPS, which advances the step counter first).
   time_ += settings_.dt;
@@ -219,7 +222,8 @@ void Simulation::step() {
   const double half_skin = 0.5 * settings_.neighbor.skin;
   if (rebuild_needed_ || max_disp > half_skin * half_skin || largest_wall_shift() > half_skin) rebuild();
   const auto t_forces = std::chrono::steady_clock::now();
-  dispatch_forces(/*update_history=*/true, /*integrate=*/true);
+  dispatch_forces(/*update_history=*/true, /*integrate=*/true, begin_next);
+  next_begun_ = begin_next;
   stats_.force_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_forces).count();
   reduce_health();
   const auto t1 = std::chrono::steady_clock::now();
@@ -231,6 +235,11 @@ void Simulation::step() {
 }
 
 void Simulation::initial_integrate() {
+  tallies_.assign(layout_.count, BlockTally{});
+  parallel_->for_each(layout_.count, [&](std::size_t b) { drift_block(static_cast<int>(b)); });
+}
+
+void Simulation::drift_block(int b) {
   const double dt = settings_.dt;
   const double dtf = 0.5 * dt;
   const bool verlet = settings_.integrator == Integrator::velocity_verlet;
@@ -247,74 +256,71 @@ void Simulation::initial_integrate() {
   const double* __restrict radius = particles_.radius.data();
   const Group* __restrict group = particles_.group.data();
   const double* __restrict x_built = reinterpret_cast<const double*>(x_at_build_.data());
-  tallies_.assign(layout_.count, BlockTally{});
-  parallel_->for_each(layout_.count, [&](std::size_t b) {
-    const std::uint32_t begin = layout_.begin(static_cast<int>(b)), end = layout_.end(static_cast<int>(b));
-    // All particles in one vectorised loop: only mobile ones are kicked and moved (frozen ones carry
-    // no force, and may carry a velocity that their contacts see but that never moves them).
-    // Forces are summed afresh each step; the largest displacement since the last rebuild decides
-    // the next one. Driven particles are placed afterwards.
-    double max_disp = 0.0;
-    bool any_driven = false;
+  const std::uint32_t begin = layout_.begin(b), end = layout_.end(b);
+  // All particles in one vectorised loop: only mobile ones are kicked and moved (frozen ones carry
+  // no force, and may carry a velocity that their contacts see but that never moves them).
+  // Forces are summed afresh each step; the largest displacement since the last rebuild decides
+  // the next one. Driven particles are placed afterwards.
+  double max_disp = 0.0;
+  bool any_driven = false;
 #pragma omp simd reduction(max : max_disp) reduction(| : any_driven)
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const std::size_t k = 3 * static_cast<std::size_t>(i);
+    const bool moves = group[i] == Group::mobile;
+    const bool kicked = moves & verlet;
+    const bool driven = group[i] == Group::driven;
+    any_driven |= driven;
+    const double dtfm = dtf * inv_mass[i];
+    const double dtirotate = dtfrotate / (radius[i] * radius[i] * mass[i]);
+    double d2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      // Whole expressions selected, so that each is rounded as the unconditional update would be.
+      v[k + a] = kicked ? v[k + a] + dtfm * f[k + a] : v[k + a];
+      omega[k + a] = kicked ? omega[k + a] + dtirotate * torque[k + a] : omega[k + a];
+      x[k + a] = moves ? x[k + a] + dt * v[k + a] : x[k + a];
+      f[k + a] = torque[k + a] = 0.0;
+      const double d = x[k + a] - x_built[k + a];
+      d2 += d * d;
+    }
+    max_disp = std::max(max_disp, driven ? 0.0 : d2);
+  }
+  if (any_driven) {
+    double turned_for = NAN;
+    Mat3 turn = Mat3::Identity();
     for (std::uint32_t i = begin; i < end; ++i) {
+      if (group[i] != Group::driven) continue;
       const std::size_t k = 3 * static_cast<std::size_t>(i);
-      const bool moves = group[i] == Group::mobile;
-      const bool kicked = moves & verlet;
-      const bool driven = group[i] == Group::driven;
-      any_driven |= driven;
-      const double dtfm = dtf * inv_mass[i];
-      const double dtirotate = dtfrotate / (radius[i] * radius[i] * mass[i]);
+      // From the particle's own start, by the whole angle turned since (as LAMMPS fix move does):
+      // stepping the rotation would let rounding shrink the radius step after step.
+      const double elapsed = time_ + dt - driven_start_[i];
+      if (elapsed != turned_for) {  // particles that joined together share one rotation
+        turned_for = elapsed;
+        turn = Eigen::AngleAxisd(driven_.angular_velocity * elapsed, axis).toRotationMatrix();
+      }
+      const Vec3 arm = turn * (driven_origin_[i] - driven_.centre);
+      const Vec3 xn = driven_.centre + arm + elapsed * driven_.velocity;
+      const Vec3 vn = spin.cross(arm) + driven_.velocity;
       double d2 = 0.0;
       for (int a = 0; a < 3; ++a) {
-        // Whole expressions selected, so that each is rounded as the unconditional update would be.
-        v[k + a] = kicked ? v[k + a] + dtfm * f[k + a] : v[k + a];
-        omega[k + a] = kicked ? omega[k + a] + dtirotate * torque[k + a] : omega[k + a];
-        x[k + a] = moves ? x[k + a] + dt * v[k + a] : x[k + a];
-        f[k + a] = torque[k + a] = 0.0;
+        x[k + a] = xn[a];
+        v[k + a] = vn[a];
+        omega[k + a] = spin[a];
         const double d = x[k + a] - x_built[k + a];
         d2 += d * d;
       }
-      max_disp = std::max(max_disp, driven ? 0.0 : d2);
+      max_disp = std::max(max_disp, d2);
     }
-    if (any_driven) {
-      double turned_for = NAN;
-      Mat3 turn = Mat3::Identity();
-      for (std::uint32_t i = begin; i < end; ++i) {
-        if (group[i] != Group::driven) continue;
-        const std::size_t k = 3 * static_cast<std::size_t>(i);
-        // From the particle's own start, by the whole angle turned since (as LAMMPS fix move does):
-        // stepping the rotation would let rounding shrink the radius step after step.
-        const double elapsed = time_ + dt - driven_start_[i];
-        if (elapsed != turned_for) {  // particles that joined together share one rotation
-          turned_for = elapsed;
-          turn = Eigen::AngleAxisd(driven_.angular_velocity * elapsed, axis).toRotationMatrix();
-        }
-        const Vec3 arm = turn * (driven_origin_[i] - driven_.centre);
-        const Vec3 xn = driven_.centre + arm + elapsed * driven_.velocity;
-        const Vec3 vn = spin.cross(arm) + driven_.velocity;
-        double d2 = 0.0;
-        for (int a = 0; a < 3; ++a) {
-          x[k + a] = xn[a];
-          v[k + a] = vn[a];
-          omega[k + a] = spin[a];
-          const double d = x[k + a] - x_built[k + a];
-          d2 += d * d;
-        }
-        max_disp = std::max(max_disp, d2);
-      }
-    }
-    tallies_[b].max_displacement_squared = max_disp;
-  });
+  }
+  tallies_[b].max_displacement_squared = max_disp;
 }
 
-void Simulation::dispatch_forces(bool update_history, bool integrate) {
-  if (settings_.law == ContactLawKind::hooke) compute_forces<HookeHistoryLaw>(update_history, integrate);
-  else compute_forces<HertzHistoryLaw>(update_history, integrate);
+void Simulation::dispatch_forces(bool update_history, bool integrate, bool begin_next) {
+  if (settings_.law == ContactLawKind::hooke) compute_forces<HookeHistoryLaw>(update_history, integrate, begin_next);
+  else compute_forces<HertzHistoryLaw>(update_history, integrate, begin_next);
 }
 
 template <class Law>
-void Simulation::compute_forces(bool update_history, bool integrate) {
+void Simulation::compute_forces(bool update_history, bool integrate, bool begin_next) {
   const Law law{settings_.pair};
   tallies_.assign(layout_.count, BlockTally{});
   while (batches_.size() < static_cast<std::size_t>(layout_.count)) batches_.push_back(std::make_unique<PairBatch>());
@@ -322,7 +328,12 @@ void Simulation::compute_forces(bool update_history, bool integrate) {
     if (update_history) compute_block_pairs<Law, true>(law, b);
     else compute_block_pairs<Law, false>(law, b);
   };
-  const std::function<void(int)> finish = [&](int b) { finish_block(law, b, update_history, integrate); };
+  // A block is finished once both tasks that write its forces are done; nothing else reads its
+  // particles in this pass (block_layout.hpp), so it may already begin the next step.
+  const std::function<void(int)> finish = [&](int b) {
+    finish_block(law, b, update_history, integrate);
+    if (begin_next) drift_block(b);
+  };
   parallel_->run_blocks(layout_, pairs, finish);
 }
 
@@ -359,29 +370,42 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
   auto flush = [&] {
     batch.compute<Law, kUpdateHistory>(law.c, dt);
     if (batch.size == 0) return;
+    // Plain scalars: Eigen's small-vector update `a -= r * b` is not always inlined here.
+    double* __restrict fd = reinterpret_cast<double*>(f);
+    double* __restrict td = reinterpret_cast<double*>(torque);
     std::uint32_t owner_slot = batch.owner[0];
-    Vec3 f_owner = f[owner_slot], torque_owner = torque[owner_slot];
+    double fo[3] = {fd[3 * owner_slot], fd[3 * owner_slot + 1], fd[3 * owner_slot + 2]};
+    double to[3] = {td[3 * owner_slot], td[3 * owner_slot + 1], td[3 * owner_slot + 2]};
     for (int k = 0; k < batch.size; ++k) {
       const std::uint32_t i = batch.owner[k], j = batch.partner[k], e = batch.entry[k];
       if (i != owner_slot) {
-        f[owner_slot] = f_owner;
-        torque[owner_slot] = torque_owner;
+        for (int a = 0; a < 3; ++a) {
+          fd[3 * owner_slot + a] = fo[a];
+          td[3 * owner_slot + a] = to[a];
+          fo[a] = fd[3 * i + a];
+          to[a] = td[3 * i + a];
+        }
         owner_slot = i;
-        f_owner = f[i];
-        torque_owner = torque[i];
       }
-      const Vec3 force(batch.f1[k], batch.f2[k], batch.f3[k]);
-      const Vec3 arm(batch.a1[k], batch.a2[k], batch.a3[k]);
       const double ri = batch.ri[k], rj = batch.rj[k];
-      f_owner += force;
-      torque_owner -= ri * arm;
+      double force[3] = {batch.f1[k], batch.f2[k], batch.f3[k]};
+      double arm[3] = {batch.a1[k], batch.a2[k], batch.a3[k]};
+      for (int a = 0; a < 3; ++a) {
+        fo[a] += force[a];
+        to[a] -= ri * arm[a];
+      }
       if (batch.image[k]) {
         const ImageTransform& t = transforms[batch.image[k]];
-        f[j] -= t.unrotate(force);
-        torque[j] -= rj * t.unrotate(arm);
-      } else {
-        f[j] -= force;
-        torque[j] -= rj * arm;
+        const Vec3 force_j = t.unrotate(Vec3(force[0], force[1], force[2]));
+        const Vec3 arm_j = t.unrotate(Vec3(arm[0], arm[1], arm[2]));
+        for (int a = 0; a < 3; ++a) {
+          force[a] = force_j[a];
+          arm[a] = arm_j[a];
+        }
+      }
+      for (int a = 0; a < 3; ++a) {
+        fd[3 * j + a] -= force[a];
+        td[3 * j + a] -= rj * arm[a];
       }
       shear[e] = Vec3(batch.s1[k], batch.s2[k], batch.s3[k]);
       // Overlap as a fraction of the smaller diameter, divided out only when a new largest is found.
@@ -393,8 +417,10 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
         tally.overlap_wall = -1;
       }
     }
-    f[owner_slot] = f_owner;
-    torque[owner_slot] = torque_owner;
+    for (int a = 0; a < 3; ++a) {
+      fd[3 * owner_slot + a] = fo[a];
+      td[3 * owner_slot + a] = to[a];
+    }
     touching_count += static_cast<std::uint64_t>(batch.size);
     batch.size = 0;
   };

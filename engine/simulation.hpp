@@ -94,6 +94,10 @@ class Simulation {
   void initialise();
   bool initialised() const { return initialised_; }
   void step();
+  // `steps` steps, giving exactly the bits of as many calls of step(). Faster: each step but the last
+  // begins the next one (first half kick, drift) block by block while the block is still in cache,
+  // which saves a pass over the particles. Should a step's health check fail inside run(), the
+  // particles are left so begun (positions and half-kicked velocities of the next step).
   void run(std::uint64_t steps);
 
   double time() const { return time_; }
@@ -134,11 +138,13 @@ class Simulation {
   void load_state(std::istream& in);
 
  private:
-  template <class Law> void compute_forces(bool update_history, bool integrate);
+  void advance(bool begin_next);
+  template <class Law> void compute_forces(bool update_history, bool integrate, bool begin_next);
   template <class Law, bool kUpdateHistory> void compute_block_pairs(const Law& law, int block);
   template <class Law> void finish_block(const Law& law, int block, bool update_history, bool integrate);
   void initial_integrate();
-  void dispatch_forces(bool update_history, bool integrate);
+  void drift_block(int b);  // the first half of the step for one block: kick, drift, cleared forces
+  void dispatch_forces(bool update_history, bool integrate, bool begin_next = false);
   void rebuild();
   void transfer_history(const NeighborList& old_list, const std::vector<std::uint32_t>& new_to_old,
                         const std::vector<std::uint8_t>& remap_code);
@@ -198,6 +204,7 @@ class Simulation {
   bool removals_pending_ = false;
   bool rebuild_needed_ = true;
   bool initialised_ = false;
+  bool next_begun_ = false;  // inside run(): the last force pass already began this step
 
   double time_ = 0.0;
   std::uint64_t step_ = 0;

@@ -62,6 +62,7 @@ ParticleState get_particle(std::istream& in) {
 }  // namespace
 
 void Simulation::save_state(std::ostream& out) const {
+  if (next_begun_) throw std::logic_error("the state is in the middle of a step (a health check failed inside run())");
   out.write(kMagic, sizeof kMagic);
   put(out, kFormatVersion);
   put(out, settings_.dt);
@@ -120,6 +121,7 @@ void Simulation::load_state(std::istream& in) {
   settings_.pair = get<ContactCoefficients>(in);
   settings_.viscous_damping = get<double>(in);
   time_ = get<double>(in);
+  next_begun_ = false;
   step_ = get<std::uint64_t>(in);
   removed_ = get<std::uint64_t>(in);
   next_id_ = get<std::uint64_t>(in);

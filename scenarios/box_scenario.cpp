@@ -11,6 +11,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -80,8 +81,13 @@ class BoxScenario : public Scenario {
     record();
     if (dump_every) dump();
     Progress progress("box", static_cast<double>(steps) * simulation->dt());
-    for (std::uint64_t k = 1; k <= steps; ++k) {
-      simulation->step();
+    // run() to the next record, dump or progress report: faster than step by step.
+    constexpr std::uint64_t kProgressSteps = 100;
+    for (std::uint64_t k = 0; k < steps;) {
+      std::uint64_t next = std::min({steps, k + kProgressSteps, (k / thermo_every + 1) * thermo_every});
+      if (dump_every) next = std::min(next, (k / dump_every + 1) * dump_every);
+      simulation->run(next - k);
+      k = next;
       if (k % thermo_every == 0 || k == steps) record();
       if (dump_every && (k % dump_every == 0)) dump();
       progress.update(simulation->time(), simulation->statistics().particle_steps);

@@ -1,4 +1,5 @@
-// Results are bit-for-bit the same for any thread count and either thread runtime.
+// Results are bit-for-bit the same for any thread count and either thread runtime, and whether a
+// run is made of single steps or of one run() call (which begins each next step in the force pass).
 #include "test_support.hpp"
 
 #include "engine/random.hpp"
@@ -12,8 +13,9 @@ namespace {
 
 // A dense, jittered packing settling under gravity onto a floor, periodic in x and y, with a frozen
 // bottom layer: many blocks, many contacts, histories and rebuilds.
-Simulation dense_packing(int threads, ThreadRuntime runtime) {
+Simulation dense_packing(int threads, ThreadRuntime runtime, Integrator integrator = Integrator::velocity_verlet) {
   auto settings = hertz_settings();
+  settings.integrator = integrator;
   settings.gravity = Vec3(0.3, 0.0, -1.0);
   settings.threads = threads;
   settings.runtime = runtime;
@@ -54,6 +56,46 @@ TEST(Determinism, OneTwoAndFourThreadsAgreeBitForBit) {
       EXPECT_TRUE(same_bits(a.v, b.v)) << threads << " threads, " << thread_runtime_name(runtime);
       EXPECT_TRUE(same_bits(a.omega, b.omega)) << threads << " threads, " << thread_runtime_name(runtime);
       EXPECT_TRUE(same_bits(reference.neighbors().shear, s.neighbors().shear));
+    }
+}
+
+// run(n) begins each next step in the finishing task of each block; it must give the bits of n calls
+// of step(). The scene has everything that pass touches: frozen and driven particles (placed by the
+// clock), a moving wall (its candidates and its histories), rebuilds and re-sorting (the driven group
+// moves far enough), for both integrators and on 1 and 2 threads.
+TEST(Determinism, RunAgreesWithSingleStepsBitForBit) {
+  auto scene = [](Integrator integrator, int threads) {
+    Simulation s = dense_packing(threads, ThreadRuntime::tbb, integrator);
+    for (std::size_t i = 0; i < s.particles().size(); i += 37) s.set_group(i, Group::driven);
+    s.driven_motion().velocity = Vec3(0.5, 0.0, 0.0);
+    s.driven_motion().angular_velocity = 0.2;
+    s.driven_motion().centre = Vec3(20.4, 5.0, 0.0);
+    Wall lid = plane_wall(Vec3(0.0, 0.0, 7.95), -Vec3::UnitZ(), s.settings().pair, "lid");
+    lid.motion.velocity = Vec3(0.0, 0.0, -0.5);
+    s.add_wall(lid);
+    return s;
+  };
+  for (Integrator integrator : {Integrator::velocity_verlet, Integrator::symplectic_euler})
+    for (int threads : {1, 2}) {
+      Simulation stepped = scene(integrator, threads);
+      Simulation ran = scene(integrator, threads);
+      for (int k = 0; k < 600; ++k) stepped.step();
+      ran.run(600);
+      const std::string label = std::string(integrator_name(integrator)) + ", " + std::to_string(threads) + " threads";
+      ASSERT_GT(ran.statistics().rebuilds, 3u) << label;
+      ASSERT_GT(ran.statistics().wall_contacts, 10u) << label;
+      EXPECT_EQ(stepped.time(), ran.time()) << label;
+      EXPECT_EQ(stepped.statistics().rebuilds, ran.statistics().rebuilds) << label;
+      const auto& a = stepped.particles();
+      const auto& b = ran.particles();
+      EXPECT_TRUE(same_bits(a.id, b.id)) << label;
+      EXPECT_TRUE(same_bits(a.x, b.x)) << label;
+      EXPECT_TRUE(same_bits(a.v, b.v)) << label;
+      EXPECT_TRUE(same_bits(a.omega, b.omega)) << label;
+      EXPECT_TRUE(same_bits(a.f, b.f)) << label;
+      EXPECT_TRUE(same_bits(a.torque, b.torque)) << label;
+      EXPECT_TRUE(same_bits(stepped.neighbors().shear, ran.neighbors().shear)) << label;
+      EXPECT_EQ(stepped.elastic_energy(), ran.elastic_energy()) << label;
     }
 }
 
