@@ -468,6 +468,7 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
   // were seen directly), then the touching pairs and the few seen through an image are
   // visited in entry order, so that the summation order is fixed by the lists alone.
   constexpr std::uint32_t kChunk = 256;
+  constexpr std::uint32_t kPrefetchAhead = 8;
   alignas(64) double gap[kChunk];
   std::uint32_t visit[kChunk];
   const std::uint32_t entries_end = offset[layout_.end(b)];
@@ -484,6 +485,17 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
       if ((gap[k] >= 0.0) & !through_image & (touching[start + k] != 0)) separated(start + k);
     }
     for (std::uint32_t h = 0; h < visits; ++h) {
+      // The velocities, spins and history of a pair a few visits ahead are requested now: they are
+      // scattered, and waiting for each in turn dominated this loop.
+      if (h + kPrefetchAhead < visits) {
+        const std::uint32_t ahead = start + visit[h + kPrefetchAhead];
+        const std::uint32_t j_ahead = NeighborList::slot_of(partner[ahead]);
+        __builtin_prefetch(&v[j_ahead]);
+        __builtin_prefetch(&omega[j_ahead]);
+        __builtin_prefetch(&v[owner[ahead]]);
+        __builtin_prefetch(&omega[owner[ahead]]);
+        __builtin_prefetch(&shear[ahead]);
+      }
       const std::uint32_t e = start + visit[h];
       const std::uint32_t i = owner[e];
       const std::uint32_t j = NeighborList::slot_of(partner[e]);
