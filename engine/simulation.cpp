@@ -1,5 +1,6 @@
 #include "engine/simulation.hpp"
 
+#include "engine/motion_kernels.hpp"
 #include "engine/pair_batch.hpp"
 
 #include <algorithm>
@@ -33,6 +34,10 @@ __attribute__((optimize("no-tree-vectorize"))) void chunk_gaps(const std::uint32
     const double radsum = radius[i] + radius[j];
     gap[k] = dx * dx + dy * dy + dz * dz - radsum * radsum;
   }
+}
+
+FirstHalf first_half_of(const SimulationSettings& s) {
+  return {s.dt, 0.5 * s.dt, 0.5 * s.dt / kSphereInertiaFactor, s.integrator == Integrator::velocity_verlet};
 }
 
 }  // namespace
@@ -240,78 +245,45 @@ void Simulation::initial_integrate() {
 }
 
 void Simulation::drift_block(int b) {
+  const MotionArrays arrays(particles_, x_at_build_);
+  const FirstHalf half = first_half_of(settings_);
+  double max_disp = 0.0;
+  std::int64_t any_driven = 0;  // not bool: GCC does not vectorise a reduction over bool
+#pragma omp simd reduction(max : max_disp) reduction(| : any_driven)
+  for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
+    max_disp = std::max(max_disp, begin_step(arrays, i, half));
+    any_driven |= wide_group(arrays, i) == kWideDriven;
+  }
+  if (any_driven) max_disp = std::max(max_disp, place_driven(b));
+  tallies_[b].max_displacement_squared = max_disp;
+}
+
+// Places block b's driven particles where their motion has them at the end of the step; returns
+// their largest squared displacement since the last rebuild.
+double Simulation::place_driven(int b) {
   const double dt = settings_.dt;
-  const double dtf = 0.5 * dt;
-  const bool verlet = settings_.integrator == Integrator::velocity_verlet;
-  const double dtfrotate = dtf / kSphereInertiaFactor;
   const Vec3 axis = driven_.axis.normalized();
   const Vec3 spin = driven_.angular_velocity * axis;
-  double* __restrict x = reinterpret_cast<double*>(particles_.x.data());
-  double* __restrict v = reinterpret_cast<double*>(particles_.v.data());
-  double* __restrict omega = reinterpret_cast<double*>(particles_.omega.data());
-  double* __restrict f = reinterpret_cast<double*>(particles_.f.data());
-  double* __restrict torque = reinterpret_cast<double*>(particles_.torque.data());
-  const double* __restrict inv_mass = particles_.inv_mass.data();
-  const double* __restrict mass = particles_.mass.data();
-  const double* __restrict radius = particles_.radius.data();
-  const Group* __restrict group = particles_.group.data();
-  const double* __restrict x_built = reinterpret_cast<const double*>(x_at_build_.data());
-  const std::uint32_t begin = layout_.begin(b), end = layout_.end(b);
-  // All particles in one vectorised loop: only mobile ones are kicked and moved (frozen ones carry
-  // no force, and may carry a velocity that their contacts see but that never moves them).
-  // Forces are summed afresh each step; the largest displacement since the last rebuild decides
-  // the next one. Driven particles are placed afterwards.
+  auto& p = particles_;
   double max_disp = 0.0;
-  bool any_driven = false;
-#pragma omp simd reduction(max : max_disp) reduction(| : any_driven)
-  for (std::uint32_t i = begin; i < end; ++i) {
-    const std::size_t k = 3 * static_cast<std::size_t>(i);
-    const bool moves = group[i] == Group::mobile;
-    const bool kicked = moves & verlet;
-    const bool driven = group[i] == Group::driven;
-    any_driven |= driven;
-    const double dtfm = dtf * inv_mass[i];
-    const double dtirotate = dtfrotate / (radius[i] * radius[i] * mass[i]);
-    double d2 = 0.0;
-    for (int a = 0; a < 3; ++a) {
-      // Whole expressions selected, so that each is rounded as the unconditional update would be.
-      v[k + a] = kicked ? v[k + a] + dtfm * f[k + a] : v[k + a];
-      omega[k + a] = kicked ? omega[k + a] + dtirotate * torque[k + a] : omega[k + a];
-      x[k + a] = moves ? x[k + a] + dt * v[k + a] : x[k + a];
-      f[k + a] = torque[k + a] = 0.0;
-      const double d = x[k + a] - x_built[k + a];
-      d2 += d * d;
+  double turned_for = NAN;
+  Mat3 turn = Mat3::Identity();
+  for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
+    if (p.group[i] != Group::driven) continue;
+    // From the particle's own start, by the whole angle turned since (as LAMMPS fix move does):
+    // stepping the rotation would let rounding shrink the radius step after step.
+    const double elapsed = time_ + dt - driven_start_[i];
+    if (elapsed != turned_for) {  // particles that joined together share one rotation
+      turned_for = elapsed;
+      turn = Eigen::AngleAxisd(driven_.angular_velocity * elapsed, axis).toRotationMatrix();
     }
-    max_disp = std::max(max_disp, driven ? 0.0 : d2);
+    const Vec3 arm = turn * (driven_origin_[i] - driven_.centre);
+    p.x[i] = driven_.centre + arm + elapsed * driven_.velocity;
+    p.v[i] = spin.cross(arm) + driven_.velocity;
+    p.omega[i] = spin;
+    max_disp = std::max(max_disp, (p.x[i] - x_at_build_[i]).squaredNorm());
   }
-  if (any_driven) {
-    double turned_for = NAN;
-    Mat3 turn = Mat3::Identity();
-    for (std::uint32_t i = begin; i < end; ++i) {
-      if (group[i] != Group::driven) continue;
-      const std::size_t k = 3 * static_cast<std::size_t>(i);
-      // From the particle's own start, by the whole angle turned since (as LAMMPS fix move does):
-      // stepping the rotation would let rounding shrink the radius step after step.
-      const double elapsed = time_ + dt - driven_start_[i];
-      if (elapsed != turned_for) {  // particles that joined together share one rotation
-        turned_for = elapsed;
-        turn = Eigen::AngleAxisd(driven_.angular_velocity * elapsed, axis).toRotationMatrix();
-      }
-      const Vec3 arm = turn * (driven_origin_[i] - driven_.centre);
-      const Vec3 xn = driven_.centre + arm + elapsed * driven_.velocity;
-      const Vec3 vn = spin.cross(arm) + driven_.velocity;
-      double d2 = 0.0;
-      for (int a = 0; a < 3; ++a) {
-        x[k + a] = xn[a];
-        v[k + a] = vn[a];
-        omega[k + a] = spin[a];
-        const double d = x[k + a] - x_built[k + a];
-        d2 += d * d;
-      }
-      max_disp = std::max(max_disp, d2);
-    }
-  }
-  tallies_[b].max_displacement_squared = max_disp;
+  return max_disp;
 }
 
 void Simulation::dispatch_forces(bool update_history, bool integrate, bool begin_next) {
@@ -331,8 +303,7 @@ void Simulation::compute_forces(bool update_history, bool integrate, bool begin_
   // A block is finished once both tasks that write its forces are done; nothing else reads its
   // particles in this pass (block_layout.hpp), so it may already begin the next step.
   const std::function<void(int)> finish = [&](int b) {
-    finish_block(law, b, update_history, integrate);
-    if (begin_next) drift_block(b);
+    finish_block(law, b, update_history, integrate, begin_next);
   };
   parallel_->run_blocks(layout_, pairs, finish);
 }
@@ -517,10 +488,9 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
 }
 
 template <class Law>
-void Simulation::finish_block(const Law& /*pair_law*/, int b, bool update_history, bool integrate) {
+void Simulation::finish_block(const Law& /*pair_law*/, int b, bool update_history, bool integrate, bool begin_next) {
   auto& p = particles_;
   BlockTally& tally = tallies_[b];
-  const std::uint32_t begin = layout_.begin(b), end = layout_.end(b);
   const double dt = settings_.dt;
 
   for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -564,49 +534,43 @@ void Simulation::finish_block(const Law& /*pair_law*/, int b, bool update_histor
         wall.shape);
   }
 
-  const double g[3] = {settings_.gravity.x(), settings_.gravity.y(), settings_.gravity.z()};
-  const double dtf = settings_.integrator == Integrator::velocity_verlet ? 0.5 * dt : dt;
-  const double dtfrotate = dtf / kSphereInertiaFactor;
-  const double* __restrict x = reinterpret_cast<const double*>(p.x.data());
-  double* __restrict v = reinterpret_cast<double*>(p.v.data());
-  double* __restrict omega = reinterpret_cast<double*>(p.omega.data());
-  double* __restrict f = reinterpret_cast<double*>(p.f.data());
-  double* __restrict torque = reinterpret_cast<double*>(p.torque.data());
-  const double* __restrict inv_mass = p.inv_mass.data();
-  const double* __restrict mass = p.mass.data();
-  const double* __restrict radius = p.radius.data();
-  const Group* __restrict group = p.group.data();
-  const double drag = settings_.viscous_damping;
-  // One vectorised loop: gravity on all but frozen particles (whose forces are dropped), drag and the
-  // second half kick on mobile ones, and the block's health tallies. Which particle is the fastest
-  // or the first non-finite one is looked up only when it is reported (reduce_health).
-  double ke = 0.0, max_speed = 0.0;
-  bool non_finite = false;
-#pragma omp simd reduction(+ : ke) reduction(max : max_speed) reduction(| : non_finite)
-  for (std::uint32_t i = begin; i < end; ++i) {
-    const std::size_t k = 3 * static_cast<std::size_t>(i);
-    const bool frozen = group[i] == Group::frozen;
-    const bool mobile = group[i] == Group::mobile;
-    const double inertia = kSphereInertiaFactor * mass[i] * radius[i] * radius[i];
-    const double dtfm = dtf * inv_mass[i];
-    const double dtirotate = dtfrotate / (radius[i] * radius[i] * mass[i]);
-    const double drag_mass = mobile ? drag * mass[i] : 0.0, drag_inertia = mobile ? drag * inertia : 0.0;
-    for (int a = 0; a < 3; ++a) {
-      f[k + a] = frozen ? 0.0 : f[k + a] + mass[i] * g[a] - drag_mass * v[k + a];
-      torque[k + a] = frozen ? 0.0 : torque[k + a] - drag_inertia * omega[k + a];
-      v[k + a] = mobile & integrate ? v[k + a] + dtfm * f[k + a] : v[k + a];
-      omega[k + a] = mobile & integrate ? omega[k + a] + dtirotate * torque[k + a] : omega[k + a];
+  if (begin_next) end_and_begin_step<true>(b, integrate);
+  else end_and_begin_step<false>(b, integrate);
+}
+
+template <bool kBeginNext>
+void Simulation::end_and_begin_step(int b, bool integrate) {
+  const MotionArrays arrays(particles_, x_at_build_);
+  const bool verlet = settings_.integrator == Integrator::velocity_verlet;
+  const double dt = settings_.dt, dtf = verlet ? 0.5 * dt : dt;
+  const SecondHalf second{{settings_.gravity.x(), settings_.gravity.y(), settings_.gravity.z()},
+                          dtf, dtf / kSphereInertiaFactor, settings_.viscous_damping, integrate};
+  const FirstHalf first = first_half_of(settings_);
+  // One vectorised loop over the block: the second half of this step with the block's health
+  // tallies, and with kBeginNext the first half of the next step (inside run()), while the
+  // particle is in registers. Which particle is the fastest or the first non-finite one is looked up
+  // only when it is reported (reduce_health).
+  double ke = 0.0, max_speed = 0.0, max_disp = 0.0;
+  std::int64_t non_finite = 0, any_driven = 0;  // not bool: GCC does not vectorise a reduction over bool
+#pragma omp simd reduction(+ : ke) reduction(max : max_speed, max_disp) reduction(| : non_finite, any_driven)
+  for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
+    const ParticleTally t = end_step(arrays, i, second);
+    ke += t.kinetic_energy;
+    max_speed = std::max(max_speed, t.speed_squared);
+    non_finite |= t.non_finite;
+    if constexpr (kBeginNext) {
+      max_disp = std::max(max_disp, begin_step(arrays, i, first));
+      any_driven |= wide_group(arrays, i) == kWideDriven;
     }
-    const double v2 = v[k] * v[k] + v[k + 1] * v[k + 1] + v[k + 2] * v[k + 2];
-    const double w2 = omega[k] * omega[k] + omega[k + 1] * omega[k + 1] + omega[k + 2] * omega[k + 2];
-    ke += mobile ? 0.5 * mass[i] * (v2 + kSphereInertiaFactor * radius[i] * radius[i] * w2) : 0.0;
-    max_speed = std::max(max_speed, mobile ? v2 : 0.0);
-    // One test per particle catches a NaN or infinity in position or velocity (it spreads into v2).
-    non_finite |= mobile & !std::isfinite(x[k] + x[k + 1] + x[k + 2] + v2);
   }
+  BlockTally& tally = tallies_[b];
   tally.kinetic_energy = ke;
   tally.max_speed_squared = max_speed;
-  tally.non_finite = non_finite;
+  tally.non_finite = non_finite != 0;
+  if constexpr (kBeginNext) {
+    if (any_driven) max_disp = std::max(max_disp, place_driven(b));
+    tally.max_displacement_squared = max_disp;
+  }
 }
 
 void Simulation::reduce_health() {

@@ -141,9 +141,14 @@ class Simulation {
   void advance(bool begin_next);
   template <class Law> void compute_forces(bool update_history, bool integrate, bool begin_next);
   template <class Law, bool kUpdateHistory> void compute_block_pairs(const Law& law, int block);
-  template <class Law> void finish_block(const Law& law, int block, bool update_history, bool integrate);
+  // Walls, gravity and the second half kick of one block; with begin_next also the first half of
+  // the next step (inside run()).
+  template <class Law>
+  void finish_block(const Law& law, int block, bool update_history, bool integrate, bool begin_next);
+  template <bool kBeginNext> void end_and_begin_step(int block, bool integrate);
   void initial_integrate();
   void drift_block(int b);  // the first half of the step for one block: kick, drift, cleared forces
+  double place_driven(int b);
   void dispatch_forces(bool update_history, bool integrate, bool begin_next = false);
   void rebuild();
   void transfer_history(const NeighborList& old_list, const std::vector<std::uint32_t>& new_to_old,
