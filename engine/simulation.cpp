@@ -9,6 +9,10 @@
 #include <stdexcept>
 #include <time.h>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace sfrdem {
 
 namespace {
@@ -34,6 +38,45 @@ __attribute__((optimize("no-tree-vectorize"))) void chunk_gaps(const std::uint32
     const double radsum = radius[i] + radius[j];
     gap[k] = dx * dx + dy * dy + dz * dz - radsum * radsum;
   }
+}
+
+// Which entries of a chunk the pair pass visits: those touching (gap < 0) and those seen through an
+// image (whose gap the gap pass did not compute); `visit` gets their indices in order. `ended` gets
+// the direct pairs that no longer touch but did (rare; their histories are cleared). Which pairs
+// touch is unpredictable (half of them in a dense packing), so the selection has no branches; with
+// AVX-512 it takes 8 entries at a time (a compress), else one (the same selection).
+constexpr std::uint32_t kSelectWidth = 8;
+
+std::uint32_t select_visits(const double* __restrict gap, const std::uint32_t* __restrict partner,
+                            const std::uint8_t* __restrict touching, std::uint32_t n, std::uint32_t* __restrict visit,
+                            std::uint32_t* __restrict ended, std::uint32_t& endings) {
+  std::uint32_t visits = 0, k = 0;
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+  const __m512d zero = _mm512_setzero_pd();
+  const __m256i index_mask = _mm256_set1_epi32(static_cast<int>(NeighborList::kIndexMask));
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (; k + kSelectWidth <= n; k += kSelectWidth) {
+    const __m512d g = _mm512_loadu_pd(gap + k);
+    const __m256i p = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(partner + k));
+    const __mmask8 image = _mm256_cmpgt_epu32_mask(p, index_mask);
+    const __mmask8 take = _mm512_cmp_pd_mask(g, zero, _CMP_LT_OQ) | image;
+    const __m256i indices = _mm256_add_epi32(lanes, _mm256_set1_epi32(static_cast<int>(k)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(visit + visits), _mm256_maskz_compress_epi32(take, indices));
+    visits += static_cast<std::uint32_t>(__builtin_popcount(take));
+    const __m128i was = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(touching + k));
+    for (unsigned end = _mm_test_epi8_mask(was, was) & _mm512_cmp_pd_mask(g, zero, _CMP_GE_OQ) & ~image; end;
+         end &= end - 1)
+      ended[endings++] = k + static_cast<std::uint32_t>(__builtin_ctz(end));
+  }
+#endif
+  for (; k < n; ++k) {
+    const bool through_image = partner[k] > NeighborList::kIndexMask;
+    visit[visits] = k;
+    visits += (gap[k] < 0.0) | through_image;
+    ended[endings] = k;
+    endings += (gap[k] >= 0.0) & !through_image & (touching[k] != 0);
+  }
+  return visits;
 }
 
 FirstHalf first_half_of(const SimulationSettings& s) {
@@ -441,20 +484,16 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
   constexpr std::uint32_t kChunk = 256;
   constexpr std::uint32_t kPrefetchAhead = 8;
   alignas(64) double gap[kChunk];
-  std::uint32_t visit[kChunk];
+  std::uint32_t visit[kChunk + kSelectWidth];  // the vector selection stores a whole vector past the end
   const std::uint32_t entries_end = offset[layout_.end(b)];
   for (std::uint32_t start = offset[layout_.begin(b)]; start < entries_end; start += kChunk) {
     const std::uint32_t n = std::min(kChunk, entries_end - start);
     chunk_gaps(owner + start, partner + start, n, xd, radius, gap);
-    // Which pairs touch is unpredictable (half of them in a dense packing), so the entries to visit
-    // are listed without branches; a direct pair that stopped touching (rare) clears its history.
-    std::uint32_t visits = 0;
-    for (std::uint32_t k = 0; k < n; ++k) {
-      const bool through_image = partner[start + k] > NeighborList::kIndexMask;
-      visit[visits] = k;
-      visits += (gap[k] < 0.0) | through_image;
-      if ((gap[k] >= 0.0) & !through_image & (touching[start + k] != 0)) separated(start + k);
-    }
+    std::uint32_t ended[kChunk];
+    std::uint32_t endings = 0;
+    const std::uint32_t visits =
+        select_visits(gap, partner + start, touching + start, n, visit, ended, endings);
+    for (std::uint32_t h = 0; h < endings; ++h) separated(start + ended[h]);
     for (std::uint32_t h = 0; h < visits; ++h) {
       // The velocities, spins and history of a pair a few visits ahead are requested now: they are
       // scattered, and waiting for each in turn dominated this loop.
