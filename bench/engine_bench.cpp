@@ -2,11 +2,13 @@
 //   BM_NeighbourBuild   rebuild_neighbours(): re-sort by block and cell, Verlet lists, history carry-over
 //   BM_ForceHooke/Hertz evaluate_forces() on a fixed dense state: pair forces and gravity (no walls),
 //                       histories loaded by a few steps first and left untouched while timing
-//   BM_Integration      step() on a contact-free configuration (spacing 1.5 d, no listed pairs, no
+//   BM_Integration      steps on a contact-free configuration (spacing 1.5 d, no listed pairs, no
 //                       gravity, at rest so that no rebuild is triggered): both half kicks, the drift,
 //                       force clearing, the health tallies and the task graph's overhead. The engine
 //                       does not expose a step without forces, so this is its integration cost.
-//   BM_StepSettled      full step() on whole tiles of the settled packing with its walls (floor, x = +-20)
+//   BM_StepSettled      full steps on whole tiles of the settled packing with its walls (floor, x = +-20)
+// Both take a third argument, steps: 1 times one step() per iteration, 10 one run(10), which begins
+// each next step in the blocks' finishing tasks (one pass over the particles less).
 //
 // items_per_second is particle-steps (for BM_NeighbourBuild: particles rebuilt) per second;
 // per_particle is the wall time per particle and step; bytes_per_particle and contacts_per_particle
@@ -162,16 +164,24 @@ std::unique_ptr<Simulation> make_dense(std::size_t n, ContactLawKind law, int th
   return sim;
 }
 
-void report(benchmark::State& state, const Simulation& sim, std::size_t n, const std::string& label) {
+void report(benchmark::State& state, const Simulation& sim, std::size_t n, const std::string& label, int steps = 1) {
   const double particles = static_cast<double>(n);
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n));
-  state.counters["per_particle"] =
-      benchmark::Counter(particles, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n) * steps);
+  state.counters["per_particle"] = benchmark::Counter(
+      particles * steps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["bytes_per_particle"] = static_cast<double>(sim.bytes_per_particle());
   state.counters["contacts_per_particle"] = 2.0 * static_cast<double>(sim.statistics().touching_pairs) / particles;
   state.counters["listed_per_particle"] = static_cast<double>(sim.statistics().listed_pairs) / particles;
   state.SetLabel(label);
 }
+
+// One timed iteration of the stepping benchmarks: step() once, or run(steps).
+void advance(Simulation& sim, int steps) {
+  if (steps == 1) sim.step();
+  else sim.run(static_cast<std::uint64_t>(steps));
+}
+
+std::string stepping_label(int steps) { return steps == 1 ? "step()" : "run(" + std::to_string(steps) + ")"; }
 
 void BM_NeighbourBuild(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
@@ -215,8 +225,9 @@ void BM_Integration(benchmark::State& state) {
     sim->particles().add(p);
   }
   sim->initialise();
+  const int steps = static_cast<int>(state.range(2));
   const RunStatistics before = sim->statistics();
-  for (auto _ : state) sim->step();
+  for (auto _ : state) advance(*sim, steps);
   const RunStatistics& after = sim->statistics();
   const double particle_steps = static_cast<double>(after.particle_steps - before.particle_steps);
   if (particle_steps > 0) {
@@ -225,7 +236,7 @@ void BM_Integration(benchmark::State& state) {
     state.counters["force_pass_ns"] = 1e9 * (after.force_seconds - before.force_seconds) / particle_steps;
   }
   state.counters["rebuilds"] = static_cast<double>(after.rebuilds - before.rebuilds);
-  report(state, *sim, n, "contact-free lattice, step()");
+  report(state, *sim, n, "contact-free lattice, " + stepping_label(steps), steps);
 }
 
 void BM_StepSettled(benchmark::State& state) {
@@ -237,8 +248,9 @@ void BM_StepSettled(benchmark::State& state) {
   }
   auto sim = make_dense(n, ContactLawKind::hooke, static_cast<int>(state.range(1)), true, label);
   sim->run(20);
+  const int steps = static_cast<int>(state.range(2));
   const RunStatistics before = sim->statistics();
-  for (auto _ : state) sim->step();
+  for (auto _ : state) advance(*sim, steps);
   const RunStatistics& after = sim->statistics();
   const double particle_steps = static_cast<double>(after.particle_steps - before.particle_steps);
   if (particle_steps > 0) {
@@ -247,7 +259,7 @@ void BM_StepSettled(benchmark::State& state) {
     state.counters["force_pass_ns"] = 1e9 * (after.force_seconds - before.force_seconds) / particle_steps;
   }
   state.counters["rebuilds"] = static_cast<double>(after.rebuilds - before.rebuilds);
-  report(state, *sim, n, label + ", walls, step()");
+  report(state, *sim, n, label + ", walls, " + stepping_label(steps), steps);
 }
 
 void sizes(benchmark::internal::Benchmark* b) {
@@ -257,19 +269,28 @@ void sizes(benchmark::internal::Benchmark* b) {
   b->UseRealTime()->Unit(benchmark::kMillisecond);
 }
 
+void stepping_sizes(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"particles", "threads", "steps"});
+  for (int steps : {1, 10})
+    for (int threads : {1, 2})
+      for (int n : {4000, 32000, 128000}) b->Args({n, threads, steps});
+  b->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+
 // Whole tiles of the silo packing (1, 3 and 12), so that the bed is the settled one, at rest: a bed
 // cut lower is relieved of the weight above it and springs apart.
 void tile_sizes(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"particles", "threads"});
-  for (int threads : {1, 2})
-    for (int n : {11000, 33000, 132000}) b->Args({n, threads});
+  b->ArgNames({"particles", "threads", "steps"});
+  for (int steps : {1, 10})
+    for (int threads : {1, 2})
+      for (int n : {11000, 33000, 132000}) b->Args({n, threads, steps});
   b->UseRealTime()->Unit(benchmark::kMillisecond);
 }
 
 BENCHMARK(BM_NeighbourBuild)->Apply(sizes);
 BENCHMARK(BM_Force<ContactLawKind::hooke>)->Name("BM_ForceHooke")->Apply(sizes);
 BENCHMARK(BM_Force<ContactLawKind::hertz>)->Name("BM_ForceHertz")->Apply(sizes);
-BENCHMARK(BM_Integration)->Apply(sizes);
+BENCHMARK(BM_Integration)->Apply(stepping_sizes);
 BENCHMARK(BM_StepSettled)->Apply(tile_sizes);
 
 }  // namespace
