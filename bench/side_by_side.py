@@ -296,8 +296,10 @@ def summarise(case, steps, runs, tolerance):
     for key in ("sfrdem 1 thread", "sfrdem 2 threads"):
         if key in c:
             p = c[key]["phase_seconds"]
-            print(f"{key} (medians): {p['step']:.3f} s in step(): first half {p['integrate']:.3f} s, "
-                  f"force pass {p['force']:.3f} s, rebuilds {p['rebuild']:.3f} s "
+            # The box scene steps with run(), which does the first half of each step but the first of
+            # a call inside the force pass before it, and counts it there.
+            print(f"{key} (medians): {p['step']:.3f} s stepping: first half (outside the force pass) "
+                  f"{p['integrate']:.3f} s, force pass {p['force']:.3f} s, rebuilds {p['rebuild']:.3f} s "
                   f"({c[key]['neighbor_rebuilds']} builds, the set-up one included)")
     # Same physics? Both print the final kinetic energy (translation + rotation) and 2 x touching pairs.
     if "LAMMPS 1 rank" in c and "sfrdem 1 thread" in c:
