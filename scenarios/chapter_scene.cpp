@@ -9,6 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -34,6 +35,10 @@ void ChapterScene::after_step(const Simulation& s) {
     next_thermo_ += config_.number("output.thermo_every");
   }
   outputs_->write_due(s);
+}
+
+std::uint64_t ChapterScene::quiet_steps(const Simulation& s) const {
+  return std::min(SceneRun::steps_clear_of(s, next_thermo_), SceneRun::steps_clear_of(s, outputs_->next_due()));
 }
 
 void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
@@ -133,7 +138,7 @@ void ChapterScene::make_packing(Simulation& sim, SceneRun& run) {
   }
   if (phase_ == kSettle) {
     if (method == "pour") {
-      run.advance("settle", settle_until_, [&] { after_step(sim); });
+      run.advance("settle", settle_until_, [&] { after_step(sim); }, {}, [&] { return quiet_steps(sim); });
     } else {
       // Let the loose fill fall freely for twice the free-fall time from its top, then apply a
       // viscous drag until it is quiet. The drag is needed: with the default Hertz law and no
@@ -146,7 +151,7 @@ void ChapterScene::make_packing(Simulation& sim, SceneRun& run) {
       if (settle_until_ == 0.0) settle_until_ = sim.time() + (method == "file" ? 0.0 : 2.0 * std::sqrt(2.0 * top / g));
       const double threshold = config_.number("packing.settle_ke");
       const double n = std::max<double>(1.0, static_cast<double>(sim.particles().size()));
-      run.advance("fall", settle_until_, [&] { after_step(sim); });
+      run.advance("fall", settle_until_, [&] { after_step(sim); }, {}, [&] { return quiet_steps(sim); });
       sim.set_viscous_damping(config_.number("packing.settle_drag"));
       run.advance("settle", settle_until_ + config_.number("packing.max_settle_time"), [&] { after_step(sim); },
                   [&] { return sim.last_health().kinetic_energy / n < threshold; });

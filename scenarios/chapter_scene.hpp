@@ -39,6 +39,8 @@ class ChapterScene : public Scenario {
 
   // For the scene's phases: after every step, record thermo and write particle files that are due.
   void after_step(const Simulation& simulation);
+  // After how many steps from now after_step may next act (SceneRun::advance's quiet_steps).
+  std::uint64_t quiet_steps(const Simulation& simulation) const;
   const io::Config& config() const { return config_; }
   const std::string& name() const { return name_; }
   const std::string& output_dir() const { return output_dir_; }

@@ -18,6 +18,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -188,7 +189,7 @@ class CouetteScenario : public ChapterScene {
           next_frame_ += frame_every_;
         }
         after_step(sim);
-      });
+      }, {}, [&] { return std::min(quiet_steps(sim), SceneRun::steps_clear_of(sim, next_frame_)); });
       set_phase(kDone);
     }
   }

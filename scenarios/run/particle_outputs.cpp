@@ -6,6 +6,7 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <istream>
@@ -46,6 +47,14 @@ void ParticleOutputs::write_due(const Simulation& s) {
   if (due(next_snapshot_, settings_.snapshot_every, t, dt))
     io::write_snapshot((fs::path(snapshot_folder()) / fmt::format("snapshot.{:09d}.bin", step)).string(),
                        io::snapshot_of(s, /*with_velocities=*/false));
+}
+
+double ParticleOutputs::next_due() const {
+  double next = INFINITY;
+  if (settings_.dump_every > 0) next = std::min(next, next_dump_);
+  if (settings_.vtk_every > 0) next = std::min(next, next_vtk_);
+  if (settings_.snapshot_every > 0) next = std::min(next, next_snapshot_);
+  return next;
 }
 
 void ParticleOutputs::save(std::ostream& out) const {

@@ -21,6 +21,8 @@ class ParticleOutputs {
   ParticleOutputs(std::string output_dir, ParticleOutputSettings settings, Vec3 box_lo, Vec3 box_hi);
   // Writes whatever is due at the simulation's current time; call after every step.
   void write_due(const Simulation& simulation);
+  // The time the next file is due at (infinite when none is written).
+  double next_due() const;
   // Next due times are state: a resumed run must write the same files.
   void save(std::ostream& out) const;
   void load(std::istream& in);

@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -59,14 +60,26 @@ void SceneRun::restore(const std::string& output_dir, Simulation& simulation, co
   }
 }
 
+std::uint64_t SceneRun::steps_clear_of(const Simulation& simulation, double t_due) {
+  const double steps = std::floor((t_due - 0.5 * simulation.dt() - simulation.time()) / simulation.dt());
+  if (!(steps >= 1.0)) return 1;  // due now, or NaN
+  return steps < 1e18 ? static_cast<std::uint64_t>(steps) : std::uint64_t{1} << 60;
+}
+
 void SceneRun::advance(const std::string& phase, double t_end, const std::function<void()>& each_step,
-                       const std::function<bool()>& finished) {
+                       const std::function<bool()>& finished, const std::function<std::uint64_t()>& quiet_steps) {
   const double t_start = simulation_.time();
   // Half a step of tolerance: the clock is a sum of steps and must not miss an end time by rounding.
   const double eps = 0.5 * simulation_.dt();
+  // At most this many steps between the progress reports and the checks for a stop request.
+  constexpr std::uint64_t kMaxRun = 100;
   Progress progress(phase, t_end - t_start);
   while (simulation_.time() < t_end - eps && !(finished && finished())) {
-    simulation_.step();
+    std::uint64_t steps = 1;
+    if (quiet_steps && !finished)
+      steps = std::min({quiet_steps(), kMaxRun, steps_clear_of(simulation_, t_end), steps_clear_of(simulation_, stop_at_),
+                        steps_clear_of(simulation_, next_checkpoint_)});
+    simulation_.run(std::max<std::uint64_t>(steps, 1));
     if (each_step) each_step();
     progress.update(simulation_.time() - t_start, simulation_.statistics().particle_steps);
     if (InterruptGuard::requested() || simulation_.time() >= stop_at_ - eps) {

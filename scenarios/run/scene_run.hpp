@@ -4,6 +4,7 @@
 // (phase, clocks, random generators, accumulators), so a resumed run continues bit for bit.
 #include "engine/simulation.hpp"
 
+#include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <string>
@@ -21,9 +22,17 @@ class SceneRun {
   // Steps until `finished()` holds (checked after each step) or the clock reaches t_end, calling
   // `each_step` after every step. Checkpoints every checkpoint_every_tau of simulated time; when a
   // stop was requested (a signal, or the clock reaching stop_at) it checkpoints and throws Interrupted.
+  // `quiet_steps`, where given (and `finished` is not), says after how many steps from now `each_step`
+  // may next act (it does nothing after the ones before): those steps run as one Simulation::run(),
+  // which is faster and gives the same bits as stepping one by one.
   void advance(const std::string& phase, double t_end, const std::function<void()>& each_step,
-               const std::function<bool()>& finished = {});
+               const std::function<bool()>& finished = {}, const std::function<std::uint64_t()>& quiet_steps = {});
   void checkpoint();
+
+  // For `quiet_steps`: the number q >= 1 of steps such that something due at time t_due (which acts
+  // once the clock reaches t_due - dt/2, as every scene's schedule does) does not act before the q-th
+  // step from now. A step of margin absorbs the rounding of the summed clock.
+  static std::uint64_t steps_clear_of(const Simulation& simulation, double t_due);
 
   std::string checkpoint_path() const;
   static bool has_checkpoint(const std::string& output_dir);

@@ -165,6 +165,10 @@ class SiloScenario : public ChapterScene {
           next_flow_record_ += 0.5;
         }
         after_step(sim);
+      }, {}, [&] {
+        const std::uint64_t to_check = check_every - sim.step_count() % check_every;
+        return std::min({to_check, quiet_steps(sim), SceneRun::steps_clear_of(sim, next_frame_),
+                         SceneRun::steps_clear_of(sim, next_flow_record_)});
       });
       set_phase(kDone);
     }
