@@ -28,6 +28,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <initializer_list>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -269,23 +270,20 @@ void sizes(benchmark::internal::Benchmark* b) {
   b->UseRealTime()->Unit(benchmark::kMillisecond);
 }
 
-void stepping_sizes(benchmark::internal::Benchmark* b) {
+// The stepping benchmarks at the given sizes, 1 and 2 threads, by step() and by run(10).
+void stepping_args(benchmark::internal::Benchmark* b, std::initializer_list<int> particle_counts) {
   b->ArgNames({"particles", "threads", "steps"});
   for (int steps : {1, 10})
     for (int threads : {1, 2})
-      for (int n : {4000, 32000, 128000}) b->Args({n, threads, steps});
+      for (int n : particle_counts) b->Args({n, threads, steps});
   b->UseRealTime()->Unit(benchmark::kMillisecond);
 }
 
+void stepping_sizes(benchmark::internal::Benchmark* b) { stepping_args(b, {4000, 32000, 128000}); }
+
 // Whole tiles of the silo packing (1, 3 and 12), so that the bed is the settled one, at rest: a bed
 // cut lower is relieved of the weight above it and springs apart.
-void tile_sizes(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"particles", "threads", "steps"});
-  for (int steps : {1, 10})
-    for (int threads : {1, 2})
-      for (int n : {11000, 33000, 132000}) b->Args({n, threads, steps});
-  b->UseRealTime()->Unit(benchmark::kMillisecond);
-}
+void tile_sizes(benchmark::internal::Benchmark* b) { stepping_args(b, {11000, 33000, 132000}); }
 
 BENCHMARK(BM_NeighbourBuild)->Apply(sizes);
 BENCHMARK(BM_Force<ContactLawKind::hooke>)->Name("BM_ForceHooke")->Apply(sizes);

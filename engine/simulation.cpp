@@ -402,20 +402,15 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
         owner_slot = i;
       }
       const double ri = batch.ri[k], rj = batch.rj[k];
-      double force[3] = {batch.f1[k], batch.f2[k], batch.f3[k]};
-      double arm[3] = {batch.a1[k], batch.a2[k], batch.a3[k]};
+      Vec3 force(batch.f1[k], batch.f2[k], batch.f3[k]), arm(batch.a1[k], batch.a2[k], batch.a3[k]);
       for (int a = 0; a < 3; ++a) {
         fo[a] += force[a];
         to[a] -= ri * arm[a];
       }
-      if (batch.image[k]) {
+      if (batch.image[k]) {  // the partner gets them in its own frame
         const ImageTransform& t = transforms[batch.image[k]];
-        const Vec3 force_j = t.unrotate(Vec3(force[0], force[1], force[2]));
-        const Vec3 arm_j = t.unrotate(Vec3(arm[0], arm[1], arm[2]));
-        for (int a = 0; a < 3; ++a) {
-          force[a] = force_j[a];
-          arm[a] = arm_j[a];
-        }
+        force = t.unrotate(force);
+        arm = t.unrotate(arm);
       }
       for (int a = 0; a < 3; ++a) {
         fd[3 * j + a] -= force[a];
