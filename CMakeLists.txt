@@ -48,6 +48,7 @@ endif()
 
 add_subdirectory(engine)
 add_subdirectory(sfr)
+add_subdirectory(measure)
 add_subdirectory(io)
 add_subdirectory(scenarios)
 add_subdirectory(app)

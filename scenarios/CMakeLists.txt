@@ -3,6 +3,6 @@
 file(GLOB_RECURSE SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sfrdem_scenarios OBJECT ${SCENARIO_SOURCES})
 target_include_directories(sfrdem_scenarios PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sfrdem_scenarios PUBLIC sfrdem_io sfrdem_engine sfrdem_sfr PRIVATE sfrdem_options)
+target_link_libraries(sfrdem_scenarios PUBLIC sfrdem_io sfrdem_engine sfrdem_sfr sfrdem_measure PRIVATE sfrdem_options)
 # The comparison plots are drawn by a matplotlib script kept beside the code that calls it.
 target_compile_definitions(sfrdem_scenarios PRIVATE SFRDEM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/comparison")

@@ -20,6 +20,7 @@ endfunction()
 
 sfrdem_test_folder(engine sfrdem_engine)
 sfrdem_test_folder(sfr sfrdem_sfr)
+sfrdem_test_folder(measure sfrdem_measure)
 sfrdem_test_folder(io sfrdem_io sfrdem_engine)
 sfrdem_test_folder(scenarios sfrdem_scenarios)
 sfrdem_test_folder(crosscheck sfrdem_io sfrdem_engine)

@@ -1,0 +1,6 @@
+# What is measured from a run and how well: the statistics of time series and of repeated runs
+# (blocked jackknife errors, replica combination, transient detection, trends). Pure numerics.
+file(GLOB MEASURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sfrdem_measure ${MEASURE_SOURCES})
+target_include_directories(sfrdem_measure PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(sfrdem_measure PRIVATE sfrdem_options)
