@@ -1,6 +1,6 @@
 #include "io/csv_table.hpp"
 
-#include "engine/profile_serialization.hpp"
+#include "measure/profile_serialization.hpp"
 #include "io/atomic_file.hpp"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "io/snapshot_file.hpp"
 
-#include "engine/profile_serialization.hpp"
+#include "measure/profile_serialization.hpp"
 #include "engine/simulation.hpp"
 #include "io/atomic_file.hpp"
 

@@ -17,7 +17,7 @@
 //   n times  u64 id, f64[3] position, [f64[3] velocity if flagged], u8 group (0 mobile, 1 frozen, 2 driven)
 //   u32      CRC-32 (zlib) of every byte before it
 #include "engine/particle_store.hpp"
-#include "engine/profile_frame.hpp"
+#include "measure/profile_frame.hpp"
 
 #include <cstdint>
 #include <string>

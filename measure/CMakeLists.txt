@@ -1,6 +1,7 @@
-# What is measured from a run and how well: the statistics of time series and of repeated runs
-# (blocked jackknife errors, replica combination, transient detection, trends). Pure numerics.
+# What is measured from particles, and how well: frames and the displacement method, blocked bins,
+# flow-rate records, and the statistics of time series and of repeated runs (blocked jackknife
+# errors, replica combination, transient detection, trends).
 file(GLOB MEASURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sfrdem_measure ${MEASURE_SOURCES})
 target_include_directories(sfrdem_measure PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sfrdem_measure PRIVATE sfrdem_options)
+target_link_libraries(sfrdem_measure PUBLIC sfrdem_engine sfrdem_sfr PRIVATE sfrdem_options)

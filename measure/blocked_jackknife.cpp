@@ -58,6 +58,8 @@ BlockedError blocked_jackknife(int fine_blocks, const ValueWithout& value_withou
         chosen = &level;
     }
   }
+  // Fewer blocks than min_groups in all: the finest level is all there is.
+  if (!chosen && std::isfinite(out.levels.front().standard_error)) chosen = &out.levels.front();
   if (chosen) {
     out.standard_error = chosen->standard_error;
     out.group_length = chosen->group_length;

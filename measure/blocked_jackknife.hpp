@@ -41,7 +41,9 @@ struct BlockedError {
 // where it cannot be measured.
 using ValueWithout = std::function<double(int first, int last)>;
 
-inline constexpr int kMinJackknifeGroups = 8;
+// Five groups leave the error four degrees of freedom (it is then known to about 35 %): the fewest that
+// still let a 40-pair window (the silo's 80 tau at frames every 2 tau) reach its plateau.
+inline constexpr int kMinJackknifeGroups = 5;
 
 // Throws std::invalid_argument for fewer than two fine blocks or min_groups < 2.
 BlockedError blocked_jackknife(int fine_blocks, const ValueWithout& value_without,

@@ -1,6 +1,6 @@
 #include "scenarios/chapter_scene.hpp"
 
-#include "engine/profile_serialization.hpp"
+#include "measure/profile_serialization.hpp"
 #include "io/atomic_file.hpp"
 #include "io/lammps_files.hpp"
 #include "scenarios/packing/loose_fill.hpp"

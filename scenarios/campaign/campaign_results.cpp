@@ -30,6 +30,10 @@ json couette_metrics(const json& results, const json& inputs) {
   m["fit_window"] = at(c, "/fit_window");
   m["half_width_dem"] = at(c, "/half_width_dem");
   m["half_width_dem_uncertainty"] = at(c, "/half_width_dem_uncertainty");
+  m["half_width_dem_uncertainty_plateau"] = at(c, "/half_width_dem_uncertainty_plateau");
+  m["near_wall_velocity"] = {{"dem", at(c, "/dem/near_wall_velocity/value")},
+                             {"dem_uncertainty", at(c, "/dem/near_wall_velocity/uncertainty")}};
+  m["transient"] = at(results, "/couette/transient");
   m["half_width_sfr"] = at(c, "/half_width_sfr");
   for (const char* q : {"linear", "angular"}) {
     const std::string dem = std::string("/dem/half_width/") + q, sfr = std::string("/sfr/half_width/") + q;
@@ -69,6 +73,9 @@ json silo_metrics(const json& results) {
                             {"width2_dem", at(h, "/width2_dem")},
                             {"width2_dem_uncertainty", at(h, "/width2_dem_uncertainty")},
                             {"width2_sfr", at(h, "/width2_sfr")},
+                            {"gaussian_variance_dem", at(h, "/gaussian_variance_dem")},
+                            {"gaussian_variance_dem_uncertainty", at(h, "/gaussian_variance_dem_uncertainty")},
+                            {"gaussian_variance_sfr", at(h, "/gaussian_variance_sfr")},
                             {"profile_error", at(h, "/profile_error")}});
   m["flow_rate"] = {{"rate", at(results, "/silo/flow_rate/rate")},
                     {"uncertainty", at(results, "/silo/flow_rate/uncertainty")}};

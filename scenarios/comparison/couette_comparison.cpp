@@ -1,8 +1,8 @@
 #include "scenarios/comparison/couette_comparison.hpp"
 
-#include "engine/profile_bins.hpp"
 #include "io/csv_table.hpp"
 #include "scenarios/comparison/sfr_settings.hpp"
+#include "scenarios/comparison/uncertainty_json.hpp"
 #include "sfr/couette_prediction.hpp"
 #include "sfr/parse_option.hpp"
 #include "sfr/profile_fits.hpp"
@@ -42,6 +42,18 @@ std::pair<double, double> log_errors(const sfr::Profile& dem, const sfr::Profile
 
 }  // namespace
 
+double half_width_or_nan(const sfr::Profile& linear, double fit_lo, double fit_hi, sfr::FitQuantity quantity) {
+  return fit_or_nan(linear, {fit_lo, fit_hi}, quantity).half_width;
+}
+
+double near_wall_velocity(const sfr::Profile& linear, double r_in) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < linear.size(); ++k)
+    if (linear.position[k] < r_in + 2.0 && (linear.samples.empty() || linear.samples[k] > 0)) sum += linear.value[k], ++n;
+  return n ? sum / n : NAN;
+}
+
 double flat_stretch(const sfr::Profile& linear, double fit_lo, double fit_hi) {
   const auto fit = fit_or_nan(linear, {fit_lo, fit_hi}, sfr::FitQuantity::linear);
   if (!std::isfinite(fit.half_width) || linear.size() == 0 || !(linear.value[0] > 0.0)) return NAN;
@@ -72,12 +84,12 @@ nlohmann::json compare_couette(const io::Config& c, const CouetteMeasurement& de
   nlohmann::json dem_b, sfr_b;
   for (const auto q : {sfr::FitQuantity::linear, sfr::FitQuantity::angular}) {
     const std::string name = q == sfr::FitQuantity::linear ? "linear" : "angular";
-    std::vector<double> per_block;
-    for (const auto& b : dem.block_linear) per_block.push_back(fit_or_nan(b, window, q).half_width);
-    const BlockEstimate e = estimate_from_blocks(per_block);
+    const auto e = measure::profile_quantity_error(dem.blocks, dem.linear_without, [&](const sfr::Profile& p) {
+      return half_width_or_nan(p, dem.fit_lo, dem.fit_hi, q);
+    });
     const auto pooled = fit_or_nan(dem.linear, window, q);
-    dem_b[name] = {{"half_width", pooled.half_width}, {"uncertainty", e.standard_error}, {"blocks", e.blocks},
-                   {"residual_rms", pooled.residual_rms}, {"points", pooled.points}};
+    dem_b[name] = {{"half_width", pooled.half_width}, {"residual_rms", pooled.residual_rms}, {"points", pooled.points}};
+    put_uncertainty(dem_b[name], "uncertainty", e);
     sfr_b[name] = {{"H1", prediction.h1.fit(q).half_width},
                    {"H2", prediction.h2.fit(q).half_width},
                    {"raw", q == sfr::FitQuantity::linear ? prediction.raw_fit_linear.half_width
@@ -87,6 +99,7 @@ nlohmann::json compare_couette(const io::Config& c, const CouetteMeasurement& de
   out["sfr"]["half_width"] = sfr_b;
   out["half_width_dem"] = dem_b[c.text("sfr.fit_quantity")]["half_width"];
   out["half_width_dem_uncertainty"] = dem_b[c.text("sfr.fit_quantity")]["uncertainty"];
+  out["half_width_dem_uncertainty_plateau"] = dem_b[c.text("sfr.fit_quantity")]["uncertainty_plateau"];
   out["half_width_sfr"] = prediction.half_width();
   for (const auto* wall : {&prediction.h1, &prediction.h2}) {
     const std::string name = wall == &prediction.h1 ? "H1" : "H2";
@@ -96,6 +109,10 @@ nlohmann::json compare_couette(const io::Config& c, const CouetteMeasurement& de
     out["sfr"]["flat_stretch"][name] = flat_stretch(wall->linear, dem.fit_lo, dem.fit_hi);
   }
   out["dem"]["flat_stretch"] = flat_stretch(dem.linear, dem.fit_lo, dem.fit_hi);
+  const auto near_wall = measure::profile_quantity_error(
+      dem.blocks, dem.linear_without, [&](const sfr::Profile& p) { return near_wall_velocity(p, dem.r_in); });
+  out["dem"]["near_wall_velocity"] = {{"value", near_wall.value}};
+  put_uncertainty(out["dem"]["near_wall_velocity"], "uncertainty", near_wall);
 
   io::CsvTable table({"r", "dem_v", "dem_v_uncertainty", "dem_samples", "sfr_H1_v", "sfr_H2_v", "sfr_raw_v",
                       "dem_omega", "sfr_H1_omega", "sfr_H2_omega"});

@@ -1,8 +1,9 @@
 #include "scenarios/comparison/silo_comparison.hpp"
 
-#include "engine/profile_bins.hpp"
 #include "io/csv_table.hpp"
+#include "measure/profile_uncertainty.hpp"
 #include "scenarios/comparison/sfr_settings.hpp"
+#include "scenarios/comparison/uncertainty_json.hpp"
 #include "sfr/parse_option.hpp"
 #include "sfr/profile_fits.hpp"
 #include "sfr/silo_prediction.hpp"
@@ -58,8 +59,11 @@ nlohmann::json compare_silo(const io::Config& c, const SiloMeasurement& dem, con
   out["sfr_options"] = sfr_options_json(c);
   out["heights"] = nlohmann::json::array();
   io::CsvTable table({"z", "x", "dem_v", "dem_v_uncertainty", "dem_samples", "sfr_v", "sfr_v_raw"});
-  std::vector<double> z_dem, w2_dem, z_sfr, w2_sfr;
-  std::vector<std::vector<double>> block_w2;
+  std::vector<double> z_sfr, w2_sfr;
+  std::vector<std::size_t> line_heights;  // the heights of the DEM's W^2 line
+  const auto w2_of = [&](const sfr::Profile& p) {
+    return or_nan([&] { return sfr::mean_square_width(p, across, 0.0).width2; });
+  };
   for (std::size_t h = 0; h < dem.heights.size(); ++h) {
     const double z = dem.heights[h];
     const sfr::Profile d = unit_flux(dem.profiles[h]);
@@ -75,42 +79,47 @@ nlohmann::json compare_silo(const io::Config& c, const SiloMeasurement& dem, con
       table.add_row({z, d.position[k], d.value[k], d.uncertainty.empty() ? NAN : d.uncertainty[k],
                      d.samples.empty() ? NAN : d.samples[k], s.value[k], s_raw.value[k]});
     }
-    const double w2 = or_nan([&] { return sfr::mean_square_width(dem.profiles[h], across, 0.0).width2; });
-    std::vector<double> per_block;
-    for (const auto& b : dem.block_profiles[h])
-      per_block.push_back(or_nan([&] { return sfr::mean_square_width(b, across, 0.0).width2; }));
-    const BlockEstimate e = estimate_from_blocks(per_block);
-    const double gauss_dem = or_nan([&] { return sfr::fit_gaussian(d, across, 0.0).variance; });
-    out["heights"].push_back({{"z", z},
-                              {"width2_dem", w2},
-                              {"width2_dem_uncertainty", e.standard_error},
-                              {"width2_sfr", prediction.heights[h].binned.width2},
-                              {"gaussian_variance_dem", gauss_dem},
-                              {"gaussian_variance_sfr", prediction.heights[h].gaussian.variance},
-                              {"profile_error", n ? std::sqrt(sq / n) / peak : NAN}});
-    if (std::isfinite(w2)) {
-      z_dem.push_back(z);
-      w2_dem.push_back(w2);
-      block_w2.push_back(per_block);
-    }
+    const auto without = [&](int first, int last) { return dem.profile_without(h, first, last); };
+    const auto w2 = measure::profile_quantity_error(dem.blocks, without, w2_of);
+    const auto gauss = measure::profile_quantity_error(dem.blocks, without, [&](const sfr::Profile& p) {
+      return or_nan([&] { return sfr::fit_gaussian(unit_flux(p), across, 0.0).variance; });
+    });
+    nlohmann::json row = {{"z", z},
+                          {"width2_dem", w2.value},
+                          {"width2_sfr", prediction.heights[h].binned.width2},
+                          {"gaussian_variance_dem", gauss.value},
+                          {"gaussian_variance_sfr", prediction.heights[h].gaussian.variance},
+                          {"profile_error", n ? std::sqrt(sq / n) / peak : NAN}};
+    put_uncertainty(row, "width2_dem_uncertainty", w2);
+    put_uncertainty(row, "gaussian_variance_dem_uncertainty", gauss);
+    out["heights"].push_back(row);
+    if (std::isfinite(w2.value) && dem.in_width_line[h]) line_heights.push_back(h);
     z_sfr.push_back(z);
     w2_sfr.push_back(prediction.heights[h].binned.width2);
   }
   table.write((std::filesystem::path(dir) / "comparison_profiles.csv").string());
-  if (z_dem.size() >= 2) {
-    const auto line = sfr::fit_line(z_dem, w2_dem);
-    std::vector<double> slopes, intercepts;
-    for (std::size_t b = 0; b < (block_w2.empty() ? 0 : block_w2[0].size()); ++b) {
-      std::vector<double> y;
-      for (const auto& per : block_w2) y.push_back(per[b]);
-      const auto f = sfr::fit_line(z_dem, y);
-      slopes.push_back(f.slope);
-      intercepts.push_back(f.intercept);
-    }
-    out["dem"] = {{"width2_slope", line.slope},
-                  {"width2_slope_uncertainty", estimate_from_blocks(slopes).standard_error},
-                  {"width2_intercept", line.intercept},
-                  {"width2_intercept_uncertainty", estimate_from_blocks(intercepts).standard_error}};
+  if (line_heights.size() >= 2) {
+    // The line through every height's W^2, each height's profile pooled without the same blocks.
+    const auto line_without = [&](int first, int last) {
+      std::vector<double> z, w2;
+      for (const std::size_t h : line_heights) {
+        z.push_back(dem.heights[h]);
+        w2.push_back(w2_of(dem.profile_without(h, first, last)));
+        if (!std::isfinite(w2.back())) return sfr::LineFit{NAN, NAN, NAN, 0};
+      }
+      return sfr::fit_line(z, w2);
+    };
+    const auto line_error = [&](double sfr::LineFit::*part) {
+      if (dem.blocks >= 2) return measure::blocked_jackknife(dem.blocks, [&](int f, int l) { return line_without(f, l).*part; });
+      measure::BlockedError alone;
+      alone.value = line_without(0, 0).*part;
+      alone.standard_error = NAN;
+      return alone;
+    };
+    const auto slope = line_error(&sfr::LineFit::slope), intercept = line_error(&sfr::LineFit::intercept);
+    out["dem"] = {{"width2_slope", slope.value}, {"width2_intercept", intercept.value}};
+    put_uncertainty(out["dem"], "width2_slope_uncertainty", slope);
+    put_uncertainty(out["dem"], "width2_intercept_uncertainty", intercept);
   }
   const auto sfr_line = sfr::fit_line(z_sfr, w2_sfr);
   out["sfr"] = {{"width2_slope", sfr_line.slope},

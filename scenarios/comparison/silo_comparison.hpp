@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,10 +17,17 @@ struct SiloMeasurement {
   double orifice_half_width;  // a
   double bed_height;          // free surface for the stress field
   std::vector<double> heights;
-  std::vector<sfr::Profile> profiles;                    // v_down per height, pooled
-  std::vector<std::vector<sfr::Profile>> block_profiles; // [height][block]
+  std::vector<bool> in_width_line;     // per height: whether W^2(z) is fitted through it
+  std::vector<sfr::Profile> profiles;  // v_down per height, pooled over the window, with per-bin errors
+  int blocks = 1;                      // fine time blocks of the window
+  // v_down at a height pooled without the blocks [first, last).
+  std::function<sfr::Profile(std::size_t height, int first, int last)> profile_without;
 };
 
+// The comparison.json fields; the overlaid profiles go to dir/comparison_profiles.csv. Every DEM
+// number (W^2 per height, its line against z, the Gaussian variances) carries its blocked-jackknife
+// error (scenarios/comparison/uncertainty_json.hpp); the line's error comes from refitting it with
+// every height's profile re-pooled at once, so the heights' correlation is kept.
 nlohmann::json compare_silo(const io::Config& config, const SiloMeasurement& dem, const std::string& dir);
 
 }  // namespace sfrdem::scenarios

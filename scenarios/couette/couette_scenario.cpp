@@ -3,8 +3,9 @@
 // mobile gap, and a frozen rough layer r_out < r < r_out + 4d; the core is replaced by a static
 // cylindrical wall. Measures omega(r)/omega by the displacement method, in the thesis's slice and in
 // thin height slices. Optionally only a wedge of the ring is simulated, with rotationally periodic faces.
-#include "engine/displacement_profiles.hpp"
-#include "engine/profile_serialization.hpp"
+#include "measure/displacement_profiles.hpp"
+#include "measure/profile_serialization.hpp"
+#include "measure/transient.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_table.hpp"
 #include "io/engine_config.hpp"
@@ -54,7 +55,10 @@ io::Schema couette_schema() {
   s.nullable_number("measure.window_start", "tau", Range::non_negative(), "averaging window from the start of shearing; null: 5/omega");
   s.nullable_number("measure.window_end", "tau", Range::positive(), "end of the window; null: 11/omega");
   s.nullable_number("measure.snapshot_every", "tau", Range::positive(), "frame interval; null: 0.02/omega (2 tau at 0.01)");
-  s.integer("measure.blocks", 10, Range::at_least(1), "time blocks of the window, for the statistical uncertainty");
+  s.integer("measure.blocks", 0, Range::at_least(0),
+            "time blocks of the window (0: one per pair of frames); errors are the blocked jackknife over them");
+  s.nullable_number("measure.history_block", "tau", Range::positive(),
+                    "b is also measured in blocks this long over the whole shear, to show the transient; null: 1/omega");
   s.number("measure.bin_width", 0.5, "d", Range::positive(), "radial bin width");
   s.number("measure.slice_lo", 3.0, "d", Range::any(), "measurement slice: slice_lo < z < slice_hi");
   s.number("measure.slice_hi", 8.0, "d", Range::any(), "top of the measurement slice");
@@ -90,6 +94,8 @@ class CouetteScenario : public ChapterScene {
     window_lo_ = or_default(c, "measure.window_start", 5.0 / omega_);
     window_hi_ = or_default(c, "measure.window_end", 11.0 / omega_);
     frame_every_ = or_default(c, "measure.snapshot_every", 0.02 / omega_);
+    history_block_ = or_default(c, "measure.history_block", 1.0 / omega_);
+    if (history_block_ < frame_every_ - 1e-9) c.error("measure.history_block", "is shorter than the frame interval");
     if (window_hi_ <= window_lo_) c.error("measure.window_end", "must be later than the window start");
     if (window_hi_ > duration_ + 1e-9) c.error("measure.window_end", "lies beyond the shearing time");
     if (c.number("measure.slice_hi") <= c.number("measure.slice_lo")) c.error("measure.slice_hi", "must exceed slice_lo");
@@ -105,6 +111,7 @@ class CouetteScenario : public ChapterScene {
     // packing read from a file brings its own core, or lack of one; the wall comes at the carving.
     core_excluded_ = generated_ || wedge_ < 2.0 * M_PI - 1e-12;
     profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(0.0));
+    history_ = std::make_unique<CouetteVelocityProfiles>(history_settings(0.0));
   }
 
  protected:
@@ -173,6 +180,7 @@ class CouetteScenario : public ChapterScene {
       t_shear_ = sim.time();
       next_frame_ = t_shear_;
       profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(t_shear_));
+      history_ = std::make_unique<CouetteVelocityProfiles>(history_settings(t_shear_));
       set_phase(kShear);
       run.checkpoint();
     }
@@ -185,7 +193,7 @@ class CouetteScenario : public ChapterScene {
           if (config().boolean("measure.write_snapshots"))
             io::write_snapshot((fs::path(output_dir()) / "snapshots" / fmt::format("snapshot.{:09d}.bin", sim.step_count())).string(),
                                io::snapshot_of(sim, false));
-          if (config().text("measure.from") == "in_situ") profiles_->add_frame(capture_positions(sim));
+          if (config().text("measure.from") == "in_situ") add_frame(capture_positions(sim));
           next_frame_ += frame_every_;
         }
         after_step(sim);
@@ -202,6 +210,7 @@ class CouetteScenario : public ChapterScene {
     binary::put_u64(out, carved_.driven);
     binary::put_u64(out, carved_.mobile);
     profiles_->save(out);
+    history_->save(out);
   }
   void load_scene_state(std::istream& in) override {
     binary::Reader r(in, "checkpoint (couette)");
@@ -213,6 +222,8 @@ class CouetteScenario : public ChapterScene {
     carved_.mobile = r.u64();
     profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(t_shear_));
     profiles_->load(in);
+    history_ = std::make_unique<CouetteVelocityProfiles>(history_settings(t_shear_));
+    history_->load(in);
   }
 
   void write_results(const Simulation& sim, const std::string& dir, nlohmann::json& results) override;
@@ -220,9 +231,15 @@ class CouetteScenario : public ChapterScene {
  private:
   static constexpr int kShear = kFirstScenePhase + 1, kDone = kFirstScenePhase + 2;
 
+  // Fine blocks: one per pair of frames unless measure.blocks says otherwise.
+  int fine_blocks(double duration) const {
+    const long long given = config().integer("measure.blocks");
+    return given > 0 ? static_cast<int>(given) : std::max(1, static_cast<int>(std::lround(duration / frame_every_)));
+  }
+
   CouetteProfileSettings profile_settings(double t_shear) const {
     CouetteProfileSettings s;
-    s.window = {t_shear + window_lo_, t_shear + window_hi_, static_cast<int>(config().integer("measure.blocks"))};
+    s.window = {t_shear + window_lo_, t_shear + window_hi_, fine_blocks(window_hi_ - window_lo_)};
     s.r_lo = r_in_;
     s.r_hi = r_out_;
     s.bin_width = config().number("measure.bin_width");
@@ -232,6 +249,21 @@ class CouetteScenario : public ChapterScene {
     s.wall_angular_velocity = omega_;
     return s;
   }
+
+  // The whole shear, one block per pair of frames, in the measurement slice only: b(t) in history blocks.
+  CouetteProfileSettings history_settings(double t_shear) const {
+    CouetteProfileSettings s = profile_settings(t_shear);
+    s.window = {t_shear, t_shear + duration_, std::max(1, static_cast<int>(std::lround(duration_ / frame_every_)))};
+    s.height_slice_starts.clear();
+    return s;
+  }
+
+  void add_frame(PositionFrame frame) {
+    history_->add_frame(frame);
+    profiles_->add_frame(std::move(frame));
+  }
+
+  nlohmann::json write_history(const std::string& dir) const;
 
   // Groups are fixed once, by radius, at the start of shearing (dem.md §5.2, D6).
   void carve(Simulation& sim) {
@@ -263,33 +295,65 @@ class CouetteScenario : public ChapterScene {
     std::uint64_t removed = 0, frozen = 0, driven = 0, mobile = 0;
   };
   double container_, r_in_, r_out_, band_, frozen_, omega_, wedge_;
-  double duration_, window_lo_, window_hi_, frame_every_, fit_lo_, fit_hi_;
+  double duration_, window_lo_, window_hi_, frame_every_, history_block_, fit_lo_, fit_hi_;
   bool generated_, core_excluded_;
   std::size_t inner_wall_ = 0;
   double t_shear_ = 0.0, next_frame_ = 0.0;
   Carving carved_;
   std::unique_ptr<CouetteVelocityProfiles> profiles_;
+  std::unique_ptr<CouetteVelocityProfiles> history_;
 };
 
-// A half-width fit that reports NaN instead of failing when the profile has too few positive points.
-sfr::HalfWidthFit half_width_of(const sfr::Profile& p, sfr::FitWindow window, sfr::FitQuantity quantity) {
-  try {
-    return sfr::fit_half_width(p, window, quantity, sfr::FitQuantity::linear);
-  } catch (const std::exception&) {
-    sfr::HalfWidthFit none;
-    none.half_width = NAN;
-    return none;
+// b and the near-wall velocity in consecutive history blocks over the whole shear (half_width_history.csv),
+// and where the transient ends by MSER on b (measure/transient.hpp).
+nlohmann::json CouetteScenario::write_history(const std::string& dir) const {
+  const int per_block = std::max(1, static_cast<int>(std::lround(history_block_ / frame_every_)));
+  const int count = history_->blocks() / per_block;
+  io::CsvTable table({"t_lo", "t_hi", "half_width", "half_width_uncertainty", "half_width_angular",
+                      "half_width_angular_uncertainty", "near_wall_velocity", "near_wall_velocity_uncertainty", "pairs"});
+  std::vector<double> b_series;
+  for (int k = 0; k < count; ++k) {
+    const BlockRange over{k * per_block, (k + 1) * per_block};
+    const auto within = [&](int first, int last) {
+      return history_->linear_profile(0, over, {over.first + first, over.first + last});
+    };
+    auto error_of = [&](const measure::ProfileQuantity& q) { return measure::profile_quantity_error(per_block, within, q); };
+    const auto b = error_of([&](const sfr::Profile& p) { return half_width_or_nan(p, fit_lo_, fit_hi_, sfr::FitQuantity::linear); });
+    const auto ba = error_of([&](const sfr::Profile& p) { return half_width_or_nan(p, fit_lo_, fit_hi_, sfr::FitQuantity::angular); });
+    const auto v = error_of([&](const sfr::Profile& p) { return near_wall_velocity(p, r_in_); });
+    std::uint64_t pairs = 0;
+    for (int f = over.first; f < over.last; ++f) pairs += history_->bins().pairs(f);
+    table.add_row({k * history_block_, (k + 1) * history_block_, b.value, b.standard_error, ba.value, ba.standard_error,
+                   v.value, v.standard_error, static_cast<double>(pairs)});
+    b_series.push_back(b.value);
   }
+  table.write((fs::path(dir) / "half_width_history.csv").string());
+  nlohmann::json out = {{"block", history_block_}, {"blocks", count}};
+  try {
+    const measure::TransientCut cut = measure::detect_transient(b_series);
+    out["settled_after"] = cut.first_kept * history_block_;
+    out["settled_mean"] = cut.mean;
+    out["settled_mean_uncertainty"] = cut.standard_error;
+    out["trend_per_block"] = cut.trend;
+    out["trend_per_block_uncertainty"] = cut.trend_error;
+    out["settled"] = cut.settled;
+    out["window_starts_after_transient"] = window_lo_ + 1e-9 >= cut.first_kept * history_block_;
+  } catch (const std::invalid_argument& e) {
+    out["settled_after"] = nullptr;
+    out["note"] = e.what();
+  }
+  return out;
 }
 
 void CouetteScenario::write_results(const Simulation&, const std::string& dir, nlohmann::json& results) {
   if (config().text("measure.from") == "snapshots") {
     profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(t_shear_));
+    history_ = std::make_unique<CouetteVelocityProfiles>(history_settings(t_shear_));
     std::vector<std::string> files;
     for (const auto& entry : fs::directory_iterator(fs::path(dir) / "snapshots"))
       if (entry.path().extension() == ".bin") files.push_back(entry.path().string());
     std::sort(files.begin(), files.end());
-    for (const auto& f : files) profiles_->add_frame(io::read_snapshot(f).positions);
+    for (const auto& f : files) add_frame(io::read_snapshot(f).positions);
   }
   io::CsvTable table({"slice_lo", "slice_hi", "r", "omega_over_omega_w", "omega_uncertainty", "v_over_v_w",
                       "v_uncertainty", "samples"});
@@ -302,17 +366,11 @@ void CouetteScenario::write_results(const Simulation&, const std::string& dir, n
   }
   table.write((fs::path(dir) / "profiles.csv").string());
 
-  const sfr::FitWindow window{fit_lo_, fit_hi_};
-  nlohmann::json fits;
-  for (const auto quantity : {sfr::FitQuantity::linear, sfr::FitQuantity::angular}) {
-    const sfr::Profile v = profiles_->linear_profile(0);
-    const auto fit = half_width_of(v, window, quantity);
-    std::vector<double> per_block;
-    for (const auto& b : profiles_->block_linear_profiles(0)) per_block.push_back(half_width_of(b, window, quantity).half_width);
-    const BlockEstimate e = estimate_from_blocks(per_block);
-    fits[quantity == sfr::FitQuantity::linear ? "linear" : "angular"] = {
-        {"half_width", fit.half_width}, {"uncertainty", e.standard_error}, {"points", fit.points}, {"skipped", fit.skipped}};
-  }
+  const CouetteMeasurement measured{r_in_, r_out_, fit_lo_, fit_hi_, profiles_->linear_profile(0), profiles_->blocks(),
+                                    [&](int first, int last) {
+                                      return profiles_->linear_profile(0, {0, profiles_->blocks()}, {first, last});
+                                    }};
+  const nlohmann::json comparison = compare_couette(config(), measured, dir);
   results["couette"] = {{"shear_started_at", t_shear_},
                         {"mobile", carved_.mobile},
                         {"driven", carved_.driven},
@@ -320,11 +378,10 @@ void CouetteScenario::write_results(const Simulation&, const std::string& dir, n
                         {"deleted_at_carving", carved_.removed},
                         {"wedge_angle_degrees", wedge_ * 180.0 / M_PI},
                         {"fit_window", {fit_lo_, fit_hi_}},
-                        {"half_width", fits},
+                        {"half_width", comparison["dem"]["half_width"]},
+                        {"near_wall_velocity", comparison["dem"]["near_wall_velocity"]},
+                        {"transient", write_history(dir)},
                         {"pairs_used", profiles_->statistics().pairs_used}};
-  const CouetteMeasurement measured{r_in_, r_out_, fit_lo_, fit_hi_, profiles_->linear_profile(0),
-                                    profiles_->block_linear_profiles(0)};
-  const nlohmann::json comparison = compare_couette(config(), measured, dir);
   io::write_atomically((fs::path(dir) / "comparison.json").string(), [&](std::ostream& o) {
     o << nlohmann::json{{"scene", "couette"}, {"inputs", config().json()}, {"comparison", comparison},
                         {"dem", results["couette"]}}
@@ -333,10 +390,16 @@ void CouetteScenario::write_results(const Simulation&, const std::string& dir, n
   });
   results["comparison"] = comparison;
   write_run_report(dir, "couette", comparison, results);
-  spdlog::info("couette: half-width b = {:.3f} +- {:.3f} d (DEM, {} velocity, {} < r < {}); SFR {:.3f} d ({})",
+  const auto& transient = results["couette"]["transient"];
+  spdlog::info("couette: half-width b = {:.3f} +- {:.3f} d (DEM, {} velocity, {} < r < {}{}); SFR {:.3f} d ({})",
                comparison["half_width_dem"].get<double>(), comparison.value("half_width_dem_uncertainty", NAN),
-               config().text("sfr.fit_quantity"), fit_lo_, fit_hi_, comparison["half_width_sfr"].get<double>(),
-               config().text("sfr.wall"));
+               config().text("sfr.fit_quantity"), fit_lo_, fit_hi_,
+               comparison.value("half_width_dem_uncertainty_plateau", false) ? "" : "; the error is a lower bound",
+               comparison["half_width_sfr"].get<double>(), config().text("sfr.wall"));
+  if (transient.contains("settled_after") && !transient["settled_after"].is_null())
+    spdlog::info("couette: b(t) in {:.0f} tau blocks settles after {:.0f} tau of shear (MSER){}; the window starts at {:.0f} tau",
+                 history_block_, transient["settled_after"].get<double>(),
+                 transient["settled"].get<bool>() ? "" : ", and still drifts after it", window_lo_);
 }
 
 const ScenarioRegistration registration{{

@@ -1,6 +1,6 @@
 #include "scenarios/packing/pour.hpp"
 
-#include "engine/profile_serialization.hpp"
+#include "measure/profile_serialization.hpp"
 #include "scenarios/packing/sphere_placer.hpp"
 
 #include <cmath>

@@ -2,12 +2,13 @@
 // with a slot orifice -a < x < a opened at t = 0; particles that leave are deleted. Measures the
 // downward-velocity profile v_z(x) at several heights by the displacement method (in situ, or from
 // the snapshot files), the mean-square width against height, and the flow rate.
-#include "engine/displacement_profiles.hpp"
-#include "engine/flow_rate_profile.hpp"
-#include "engine/profile_serialization.hpp"
+#include "measure/displacement_profiles.hpp"
+#include "measure/flow_rate_profile.hpp"
+#include "measure/profile_serialization.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_table.hpp"
 #include "io/engine_config.hpp"
+#include "io/json_path.hpp"
 #include "io/snapshot_file.hpp"
 #include "scenarios/chapter_scene.hpp"
 #include "scenarios/comparison/run_report.hpp"
@@ -51,7 +52,8 @@ io::Schema silo_schema() {
   s.number("measure.snapshot_every", 2.0, "tau", Range::positive(), "time between the frames of the displacement method");
   s.number("measure.window_start", 120.0, "tau", Range::non_negative(), "steady window, from the opening");
   s.number("measure.window_end", 200.0, "tau", Range::positive(), "end of the steady window, from the opening");
-  s.integer("measure.blocks", 10, Range::at_least(1), "time blocks of the window, for the statistical uncertainty");
+  s.integer("measure.blocks", 0, Range::at_least(0),
+            "time blocks of the window (0: one per pair of frames); errors are the blocked jackknife over them");
   s.number_list("measure.heights", std::vector<double>{10.0, 30.0}, "d", Range::positive(),
                 "heights of the velocity profiles (slices |z - z0| < d/2)");
   s.number_list("measure.width_heights", std::vector<double>{5, 10, 15, 20, 25, 30, 35, 40, 45, 50}, "d",
@@ -202,8 +204,10 @@ class SiloScenario : public ChapterScene {
 
   SiloProfileSettings profile_settings(double t_open) const {
     SiloProfileSettings s;
-    s.window = {t_open + config().number("measure.window_start"), t_open + config().number("measure.window_end"),
-                static_cast<int>(config().integer("measure.blocks"))};
+    const double w0 = config().number("measure.window_start"), w1 = config().number("measure.window_end");
+    const long long given = config().integer("measure.blocks");
+    const int per_pair = std::max(1, static_cast<int>(std::lround((w1 - w0) / config().number("measure.snapshot_every"))));
+    s.window = {t_open + w0, t_open + w1, given > 0 ? static_cast<int>(given) : per_pair};
     s.heights = heights_;
     s.x_lo = -half_width_;
     s.x_hi = half_width_;
@@ -265,18 +269,6 @@ class SiloScenario : public ChapterScene {
   FlowRateSeries flow_;
 };
 
-// The mean-square width about the orifice's centre; NaN where the slice saw no downward flow (a
-// window too short, or a height above the bed).
-sfr::MeanSquareWidth width_of(const sfr::Profile& v, sfr::FitWindow across) {
-  try {
-    return sfr::mean_square_width(v, across, 0.0);
-  } catch (const std::exception&) {
-    sfr::MeanSquareWidth none;
-    none.width2 = NAN;
-    return none;
-  }
-}
-
 void SiloScenario::write_results(const Simulation&, const std::string& dir, nlohmann::json& results) {
   if (config().text("measure.from") == "snapshots") {
     // The same accumulator, fed from the files: frames in time order.
@@ -288,33 +280,36 @@ void SiloScenario::write_results(const Simulation&, const std::string& dir, nloh
     for (const auto& f : files) profiles_->add_frame(io::read_snapshot(f).positions);
   }
   io::CsvTable profile_table({"z", "x", "v_down", "uncertainty", "samples"});
-  io::CsvTable width_table({"z", "width2", "width2_uncertainty", "flux"});
-  std::vector<double> zs, w2s;
   const auto width_heights = config().numbers("measure.width_heights");
   const auto shown = config().numbers("measure.heights");
-  const sfr::FitWindow across{-half_width_, half_width_};
-  std::vector<std::vector<double>> block_w2;  // [height][block]
-  nlohmann::json heights = nlohmann::json::array();
+  SiloMeasurement measured{half_width_, orifice_, packing().bed_height, heights_, {}, {}, profiles_->blocks(),
+                           [&](std::size_t h, int first, int last) {
+                             return profiles_->velocity_profile(h, {0, profiles_->blocks()}, {first, last});
+                           }};
   for (std::size_t h = 0; h < heights_.size(); ++h) {
     const double z = heights_[h];
-    const sfr::Profile v = profiles_->velocity_profile(h);
+    measured.profiles.push_back(profiles_->velocity_profile(h));
+    measured.in_width_line.push_back(std::find(width_heights.begin(), width_heights.end(), z) != width_heights.end());
+    const sfr::Profile& v = measured.profiles.back();
     if (std::find(shown.begin(), shown.end(), z) != shown.end())
       for (std::size_t k = 0; k < v.size(); ++k)
         profile_table.add_row({z, v.position[k], v.value[k], v.uncertainty.empty() ? NAN : v.uncertainty[k], v.samples[k]});
-    if (std::find(width_heights.begin(), width_heights.end(), z) == width_heights.end()) continue;
-    const auto w = width_of(v, across);
-    std::vector<double> per_block;
-    for (const auto& b : profiles_->block_velocity_profiles(h)) per_block.push_back(width_of(b, across).width2);
-    const BlockEstimate e = estimate_from_blocks(per_block);
-    width_table.add_row({z, w.width2, e.standard_error, w.total});
-    if (std::isfinite(w.width2)) {
-      zs.push_back(z);
-      w2s.push_back(w.width2);
-      block_w2.push_back(per_block);
-    }
-    heights.push_back({{"z", z}, {"width2", w.width2}, {"width2_uncertainty", e.standard_error}});
   }
   profile_table.write((fs::path(dir) / "profiles.csv").string());
+  const nlohmann::json comparison = compare_silo(config(), measured, dir);
+
+  // W^2 against height, as the comparison measured it.
+  io::CsvTable width_table({"z", "width2", "width2_uncertainty"});
+  nlohmann::json heights = nlohmann::json::array();
+  for (std::size_t h = 0; h < heights_.size(); ++h) {
+    if (!measured.in_width_line[h]) continue;
+    const nlohmann::json& row = comparison["heights"][h];
+    width_table.add_row({heights_[h], io::number_at(row, "/width2_dem"), io::number_at(row, "/width2_dem_uncertainty")});
+    heights.push_back({{"z", heights_[h]},
+                       {"width2", row["width2_dem"]},
+                       {"width2_uncertainty", row["width2_dem_uncertainty"]},
+                       {"width2_uncertainty_plateau", row["width2_dem_uncertainty_plateau"]}});
+  }
   width_table.write((fs::path(dir) / "width.csv").string());
   io::CsvTable flow_table({"time_since_opening", "removed"});
   for (const auto& r : flow_.records()) flow_table.add_row({r.time, static_cast<double>(r.removed)});
@@ -326,37 +321,19 @@ void SiloScenario::write_results(const Simulation&, const std::string& dir, nloh
   FlowRate rate;
   rate.rate = rate.standard_error = NAN;
   try {
-    rate = flow_.rate(w0, w1, static_cast<int>(config().integer("measure.blocks")));
+    rate = flow_.rate(w0, w1);
   } catch (const std::exception& e) {
     spdlog::warn("silo: no flow rate: {}", e.what());
   }
-  out["flow_rate"] = {{"rate", rate.rate}, {"uncertainty", rate.standard_error}, {"window", {w0, w1}}};
-  if (zs.size() >= 2) {
-    const sfr::LineFit fit = sfr::fit_line(zs, w2s);
-    std::vector<double> slopes, intercepts;
-    const std::size_t blocks = block_w2.empty() ? 0 : block_w2.front().size();
-    for (std::size_t b = 0; b < blocks; ++b) {
-      std::vector<double> y;
-      for (const auto& per : block_w2) y.push_back(per[b]);
-      const sfr::LineFit f = sfr::fit_line(zs, y);
-      slopes.push_back(f.slope);
-      intercepts.push_back(f.intercept);
-    }
-    out["width2_slope"] = fit.slope;
-    out["width2_intercept"] = fit.intercept;
-    out["width2_slope_uncertainty"] = estimate_from_blocks(slopes).standard_error;
-    out["width2_intercept_uncertainty"] = estimate_from_blocks(intercepts).standard_error;
-  }
+  out["flow_rate"] = {{"rate", rate.rate},
+                      {"uncertainty", rate.standard_error},
+                      {"uncertainty_plateau", rate.plateau},
+                      {"window", {w0, w1}}};
+  if (comparison.contains("dem")) out.update(comparison["dem"]);
   out["heights"] = heights;
   out["pairs_used"] = profiles_->statistics().pairs_used;
   out["reinserted"] = reinserted_;
   results["silo"] = out;
-  SiloMeasurement measured{half_width_, orifice_, packing().bed_height, heights_, {}, {}};
-  for (std::size_t h = 0; h < heights_.size(); ++h) {
-    measured.profiles.push_back(profiles_->velocity_profile(h));
-    measured.block_profiles.push_back(profiles_->block_velocity_profiles(h));
-  }
-  const nlohmann::json comparison = compare_silo(config(), measured, dir);
   io::write_atomically((fs::path(dir) / "comparison.json").string(), [&](std::ostream& o) {
     o << nlohmann::json{{"scene", "silo"}, {"inputs", config().json()}, {"comparison", comparison}, {"dem", out}}.dump(2)
       << "\n";

@@ -28,38 +28,15 @@ Measurement measurement(const json& metrics, const std::string& value, const std
   return {io::number_at(metrics, value), io::number_at(metrics, uncertainty)};
 }
 
-// The mean DEM v/v_w over the bins within 2 d of the driven band, with its standard error, from the
-// run's comparison_profiles.csv (r, dem_v, dem_v_uncertainty, ...): the part of the profile that the
-// wall's roughness and the contact law shape most.
-Measurement near_wall_velocity(const std::string& case_dir, double inner_radius) {
-  std::ifstream in(fs::path(case_dir) / "comparison_profiles.csv");
-  std::string line;
-  if (!std::getline(in, line) || !std::isfinite(inner_radius)) return {};
-  std::vector<std::string> columns;
-  std::stringstream header(line);
-  for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
-  auto column = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
-  };
-  const std::size_t r_col = column("r"), v_col = column("dem_v"), e_col = column("dem_v_uncertainty");
-  if (r_col == columns.size() || v_col == columns.size() || e_col == columns.size()) return {};
-  double sum = 0.0, variance = 0.0;
-  int n = 0;
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream cells(line);
-    for (std::string c; std::getline(cells, c, ',');) row.push_back(c.empty() ? NAN : std::strtod(c.c_str(), nullptr));
-    if (row.size() < columns.size() || row[r_col] > inner_radius + 2.0 || !std::isfinite(row[v_col])) continue;
-    sum += row[v_col];
-    variance += std::isfinite(row[e_col]) ? row[e_col] * row[e_col] : 0.0;
-    ++n;
-  }
-  if (n == 0) return {};
-  return {sum / n, std::sqrt(variance) / n};
+// The Gaussian variance of the DEM profile at height z, where the run measured one.
+Measurement gaussian_variance_at(const json& metrics, double z) {
+  for (const auto& h : metrics.value("heights", json::array()))
+    if (std::abs(io::number_at(h, "/z") - z) < 1e-9)
+      return {io::number_at(h, "/gaussian_variance_dem"), io::number_at(h, "/gaussian_variance_dem_uncertainty")};
+  return {};
 }
 
-VariantResult variant_result(const StudyVariant& v, const json& entry, const std::string& scenario,
-                             const std::string& case_dir) {
+VariantResult variant_result(const StudyVariant& v, const json& entry, const std::string& scenario) {
   VariantResult r;
   r.name = v.name;
   r.knob = v.knob;
@@ -74,12 +51,14 @@ VariantResult variant_result(const StudyVariant& v, const json& entry, const std
   r.bytes_per_particle = io::number_at(m, "/cost/bytes_per_particle");
   if (scenario == "couette") {
     r.observed["half_width"] = measurement(m, "/half_width_dem", "/half_width_dem_uncertainty");
-    r.observed["near_wall_velocity"] = near_wall_velocity(case_dir, io::number_at(m, "/cell/inner_radius"));
+    r.observed["near_wall_velocity"] = measurement(m, "/near_wall_velocity/dem", "/near_wall_velocity/dem_uncertainty");
     r.particles = io::number_at(m, "/cell/mobile") + io::number_at(m, "/cell/driven") + io::number_at(m, "/cell/frozen");
   } else {
     r.observed["width2_slope"] = measurement(m, "/width2_slope/dem", "/width2_slope/dem_uncertainty");
     r.observed["width2_intercept"] = measurement(m, "/width2_intercept/dem", "/width2_intercept/dem_uncertainty");
     r.observed["flow_rate"] = measurement(m, "/flow_rate/rate", "/flow_rate/uncertainty");
+    r.observed["gaussian_variance_10"] = gaussian_variance_at(m, 10.0);
+    r.observed["gaussian_variance_30"] = gaussian_variance_at(m, 30.0);
     r.particles = io::number_at(m, "/packing/particles");
   }
   return r;
@@ -185,7 +164,7 @@ int run_speed_accuracy(const SpeedAccuracyOptions& o) {
   std::vector<VariantResult> variants;
   for (const auto& v : spec.variants)
     for (const auto& entry : results["cases"])
-      if (entry["id"] == v.name) variants.push_back(variant_result(v, entry, scenario, layout.case_dir(v.name)));
+      if (entry["id"] == v.name) variants.push_back(variant_result(v, entry, scenario));
   const auto observables = observables_of(scenario);
   const StudyAssessment assessment = assess_variants(variants, kReferenceVariant, observables, spec.significance);
 

@@ -50,7 +50,9 @@ std::vector<Observable> observables_of(const std::string& scenario) {
     return {{"half_width", "half-width b", "d"}, {"near_wall_velocity", "mean v/v_w within 2 d of the band", ""}};
   return {{"width2_slope", "W^2(z) slope", "d"},
           {"width2_intercept", "W^2(z) intercept", "d^2"},
-          {"flow_rate", "flow rate", "1/tau"}};
+          {"flow_rate", "flow rate", "1/tau"},
+          {"gaussian_variance_10", "Gaussian variance at z = 10 d", "d^2"},
+          {"gaussian_variance_30", "Gaussian variance at z = 30 d", "d^2"}};
 }
 
 StudyAssessment assess_variants(const std::vector<VariantResult>& variants, const std::string& reference,
@@ -76,6 +78,9 @@ StudyAssessment assess_variants(const std::vector<VariantResult>& variants, cons
       bool significant = false;
       for (const auto& o : observables) {
         const auto mine = v.observed.find(o.key), theirs = ref->observed.find(o.key);
+        const auto measured = [](auto it, const auto& map) { return it != map.end() && std::isfinite(it->second.value); };
+        // An observable neither run measured (a height the scene has no slice at) does not apply.
+        if (!measured(mine, v.observed) && !measured(theirs, ref->observed)) continue;
         const ObservableError e = (mine != v.observed.end() && theirs != ref->observed.end())
                                       ? compare(mine->second, theirs->second, k, out.uncertainty_inflation[o.key])
                                       : ObservableError{};

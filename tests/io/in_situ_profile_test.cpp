@@ -1,7 +1,7 @@
 // The two routes to a velocity profile, frames captured from the live simulation ("in situ") and
 // frames written as snapshot files and read back, give identical numbers on a real simulation.
-#include "engine/displacement_profiles.hpp"
-#include "engine/flow_rate_profile.hpp"
+#include "measure/displacement_profiles.hpp"
+#include "measure/flow_rate_profile.hpp"
 #include "engine/random.hpp"
 #include "io/snapshot_file.hpp"
 

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 namespace sfrdem::testing {
 namespace {
@@ -33,6 +34,21 @@ double gaussian(Random& random) {
   return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * M_PI * v);
 }
 
+// The arithmetic mean of block profiles, leaving out the blocks [first, last): what a measurement with
+// equal samples per block re-pools.
+measure::ProfileWithout mean_without(std::vector<sfr::Profile> blocks) {
+  auto held = std::make_shared<const std::vector<sfr::Profile>>(std::move(blocks));
+  return [held](int first, int last) {
+    sfr::Profile p = held->front();
+    std::fill(p.value.begin(), p.value.end(), 0.0);
+    const int n = static_cast<int>(held->size()), used = n - (last - first);
+    for (int b = 0; b < n; ++b)
+      if (b < first || b >= last)
+        for (std::size_t i = 0; i < p.size(); ++i) p.value[i] += (*held)[b].value[i] / used;
+    return p;
+  };
+}
+
 // The SFR H1 profile at d/2 bin centres over 40 < r < 60, with its decay changed from half-width b to
 // b_true over the fit window, and multiplicative noise of relative size `noise`.
 struct Synthetic {
@@ -46,19 +62,16 @@ Synthetic synthetic_couette(double stretch, double noise, int blocks, Random& ra
   params.fit_window = sfr::default_couette_fit_window(40.0, 60.0);
   const auto prediction = sfr::couette_prediction(params, r);
   const double b = prediction.h1.fit_linear.half_width, b_true = stretch * b;
-  Synthetic s{{40.0, 60.0, 45.0, 58.0, {}, {}}, b, b_true};
+  Synthetic s{{40.0, 60.0, 45.0, 58.0, {}, blocks, {}}, b, b_true};
   auto shaped = [&](double ri) { return std::exp(-std::log(2.0) * (ri - 40.0) * (1.0 / b_true - 1.0 / b)); };
-  std::vector<double> sum(r.size(), 0.0);
+  std::vector<sfr::Profile> per_block;
   for (int k = 0; k < blocks; ++k) {
     sfr::Profile p = prediction.h1.linear;
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      p.value[i] *= shaped(r[i]) * std::exp(noise * gaussian(random));
-      sum[i] += p.value[i];
-    }
-    s.measured.block_linear.push_back(p);
+    for (std::size_t i = 0; i < r.size(); ++i) p.value[i] *= shaped(r[i]) * std::exp(noise * gaussian(random));
+    per_block.push_back(p);
   }
-  s.measured.linear = prediction.h1.linear;
-  for (std::size_t i = 0; i < r.size(); ++i) s.measured.linear.value[i] = sum[i] / blocks;
+  s.measured.linear_without = mean_without(per_block);
+  s.measured.linear = s.measured.linear_without(0, 0);
   return s;
 }
 
@@ -97,8 +110,9 @@ TEST(CouetteComparison, IdenticalProfileAgrees) {
 }
 
 TEST(CouetteComparison, BlockUncertaintyCoversTheTruthAtTheExpectedRate) {
-  // With 10 blocks the interval b +- SE is a Student-t interval with 9 degrees of freedom: it holds the
-  // truth with probability 0.657. Over 200 synthetic runs the count is binomial (sd 6.7): allow 4 sd.
+  // With 10 independent blocks the blocked jackknife settles on 10 or 5 groups, so b +- SE holds the
+  // truth with a probability between P(|t_4| < 1) = 0.626 and P(|Z| < 1) = 0.683. Over 200 synthetic
+  // runs the count is binomial (sd 6.7): allow 4 sd beyond either end.
   Random random(77);
   int covered = 0;
   const int runs = 200;
@@ -108,7 +122,8 @@ TEST(CouetteComparison, BlockUncertaintyCoversTheTruthAtTheExpectedRate) {
     // The truth of a finite-noise fit is the noise-free fit of the same shaped profile.
     covered += std::fabs(c["half_width_dem"].get<double>() - s.b_true) <= c["half_width_dem_uncertainty"].get<double>();
   }
-  EXPECT_NEAR(covered, 0.657 * runs, 4.0 * std::sqrt(runs * 0.657 * 0.343));
+  EXPECT_GT(covered, 0.626 * runs - 4.0 * std::sqrt(runs * 0.626 * 0.374));
+  EXPECT_LT(covered, 0.683 * runs + 4.0 * std::sqrt(runs * 0.683 * 0.317));
 }
 
 TEST(SiloComparison, RecoversTheSfrWidthsFromANoisyCopy) {
@@ -116,22 +131,21 @@ TEST(SiloComparison, RecoversTheSfrWidthsFromANoisyCopy) {
   sfr::SiloParams params;
   params.heights = {10, 15, 20, 25, 30};
   const auto prediction = sfr::silo_prediction(params);
-  scenarios::SiloMeasurement m{75.0, 3.0, 62.2, params.heights, {}, {}};
+  scenarios::SiloMeasurement m{75.0, 3.0, 62.2, params.heights, std::vector<bool>(params.heights.size(), true), {}, 10, {}};
   Random random(5);
+  std::vector<measure::ProfileWithout> heights;
   for (const auto& h : prediction.heights) {
     std::vector<sfr::Profile> blocks;
-    sfr::Profile pooled = h.smoothed;
-    std::fill(pooled.value.begin(), pooled.value.end(), 0.0);
     for (int b = 0; b < 10; ++b) {
       sfr::Profile p = h.smoothed;
       // A flux of 90 particles per tau, with 1 % noise on each bin.
       for (double& v : p.value) v *= 90.0 * (1.0 + 0.01 * gaussian(random));
-      for (std::size_t i = 0; i < p.size(); ++i) pooled.value[i] += p.value[i] / 10.0;
       blocks.push_back(p);
     }
-    m.profiles.push_back(pooled);
-    m.block_profiles.push_back(blocks);
+    heights.push_back(mean_without(blocks));
+    m.profiles.push_back(heights.back()(0, 0));
   }
+  m.profile_without = [&](std::size_t h, int first, int last) { return heights[h](first, last); };
   const auto c = scenarios::compare_silo(config, m, scratch("silo"));
   const double slope = c["dem"]["width2_slope"], slope_sfr = c["sfr"]["width2_slope"];
   EXPECT_NEAR(slope, slope_sfr, 4.0 * c["dem"]["width2_slope_uncertainty"].get<double>() + 1e-9);

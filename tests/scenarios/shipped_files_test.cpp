@@ -34,7 +34,11 @@ TEST(ShippedFiles, ExampleScenesLoad) {
 
 TEST(ShippedFiles, CampaignsExpand) {
   const auto files = json_files("campaigns");
-  ASSERT_EQ(files.size(), 8u) << "the chapter's four studies, each thesis-faithful and fast";
+  // The chapter's four studies, each thesis-faithful and fast, beside the faithful references.
+  for (const char* study : {"friction-sweep", "inner-radius", "shear-rate", "silo"})
+    for (const std::string form : {"", "-fast"})
+      EXPECT_TRUE(fs::exists(fs::path(SFRDEM_SOURCE_DIR) / "campaigns" / (study + form + ".json"))) << study << form;
+  ASSERT_GE(files.size(), 8u);
   for (const auto& f : files) {
     try {
       const auto c = scenarios::campaign::expand_campaign(scenarios::campaign::read_campaign_file(f));

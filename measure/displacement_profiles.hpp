@@ -6,11 +6,12 @@
 //
 // Feeding: add_frame(frame) pairs each frame with the one before (consecutive snapshots, as the
 // thesis does); add_pair(first, second) takes any pair. Pairs are used only when both frames lie
-// in the averaging window, and each goes to the time block holding its midpoint; the pooled profile's
-// uncertainty and any quantity fitted per block later (issue 5) come from the block spread.
+// in the averaging window, and each goes to the time block holding its midpoint. The blocks are fine
+// (one per pair by default); the errors of the pooled profile, and of anything read off it, are the
+// blocked jackknife over them (profiles re-pooled without a group of blocks: the *_without forms).
 // save()/load() carry the whole state, the last frame included, so a resumed run continues bit for bit.
-#include "engine/profile_bins.hpp"
-#include "engine/profile_frame.hpp"
+#include "measure/profile_bins.hpp"
+#include "measure/profile_frame.hpp"
 
 #include <iosfwd>
 #include <optional>
@@ -72,14 +73,16 @@ class SiloVelocityProfiles {
 
   const SiloProfileSettings& settings() const { return settings_; }
   std::size_t height_count() const { return settings_.heights.size(); }
-  // Number-weighted mean of -u_z per bin ("v_down", d/tau), with its block-averaged standard error.
+  int blocks() const { return settings_.window.count; }
+  // Number-weighted mean of -u_z per bin ("v_down", d/tau), with its blocked-jackknife standard error.
   sfr::Profile velocity_profile(std::size_t height) const;
-  std::vector<sfr::Profile> block_velocity_profiles(std::size_t height) const;
+  // Pooled over the blocks in `over` except those in `left_out`; no uncertainties.
+  sfr::Profile velocity_profile(std::size_t height, BlockRange over, BlockRange left_out = {}) const;
   // The downward flux per unit length of x, sum(-u_z) / (pairs x bin width x slice thickness)
   // ("flux_down", particles per d per tau, summed over the periodic depth): the flux-weighted
   // view of the same samples. Its integral over x is the flow rate through the slice.
   sfr::Profile flux_profile(std::size_t height) const;
-  std::vector<sfr::Profile> block_flux_profiles(std::size_t height) const;
+  sfr::Profile flux_profile(std::size_t height, BlockRange over, BlockRange left_out = {}) const;
 
   const BlockedBins& bins() const { return bins_; }  // raw counts, sums and sums of squares
   const PairStatistics& statistics() const { return sequence_.statistics(); }
@@ -122,12 +125,13 @@ class CouetteVelocityProfiles {
   // Slice 0 is the measurement slice; slices 1.. are the height-study slices in the order given.
   std::size_t slice_count() const { return bins_.slices().size(); }
   const Slice& slice(std::size_t k) const { return bins_.slices()[k]; }
+  int blocks() const { return settings_.window.count; }
   // omega(r) / omega_wall ("omega/omega_w"), number-weighted per bin.
   sfr::Profile angular_profile(std::size_t slice = 0) const;
-  std::vector<sfr::Profile> block_angular_profiles(std::size_t slice = 0) const;
   // v_theta(r) / v_w = omega(r) r / (omega_wall r_in) at the bin centre r ("v_theta/v_w").
   sfr::Profile linear_profile(std::size_t slice = 0) const;
-  std::vector<sfr::Profile> block_linear_profiles(std::size_t slice = 0) const;
+  // Pooled over the blocks in `over` except those in `left_out`; no uncertainties.
+  sfr::Profile linear_profile(std::size_t slice, BlockRange over, BlockRange left_out = {}) const;
 
   const BlockedBins& bins() const { return bins_; }  // raw sums of omega samples (tau^-1)
   const PairStatistics& statistics() const { return sequence_.statistics(); }

@@ -1,15 +1,15 @@
 #pragma once
 // The bookkeeping shared by the silo and Couette profiles: an averaging window cut into contiguous
 // time blocks, horizontal slices, bins along one coordinate, and per (block, slice, bin) the sample
-// count, sum and sum of squares. The statistical error of a bin, or of anything fitted to a profile,
-// comes from the spread of its block values: standard error = std over blocks / sqrt(blocks).
+// count, sum and sum of squares. The blocks are fine (by default one per pair of frames): the
+// statistical error of a bin, or of anything fitted to a profile, is the blocked jackknife over them
+// (measure/blocked_jackknife.hpp), which groups them as long as their correlation requires.
 #include "sfr/profile.hpp"
 
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -32,6 +32,13 @@ struct TimeBlocks {
   bool contains(double t) const;
   std::optional<int> block_of(double t_first, double t_second) const;
   bool operator==(const TimeBlocks&) const = default;
+};
+
+// The time blocks first <= b < last; {0, 0} is none.
+struct BlockRange {
+  int first = 0;
+  int last = 0;
+  bool contains(int b) const { return b >= first && b < last; }
 };
 
 // An open interval lo < z < hi (the thesis's slices |z - z0| < d/2 and 3d < z < 8d).
@@ -73,14 +80,6 @@ struct BinTotals {
   }
 };
 
-// Mean and block-averaged standard error of a quantity measured once per block.
-struct BlockEstimate {
-  double mean = 0.0;
-  double standard_error = 0.0;  // std over blocks (n - 1 normalisation) / sqrt(n); NaN for n < 2
-  int blocks = 0;
-};
-BlockEstimate estimate_from_blocks(std::span<const double> per_block);
-
 class BlockedBins {
  public:
   BlockedBins(TimeBlocks window, BinAxis axis, std::vector<Slice> slices);
@@ -100,15 +99,17 @@ class BlockedBins {
 
   // Profiles of bin values. `value_of(totals, pairs, centre)` turns a bin's totals (over `pairs`
   // frame pairs) into the reported value, for example the mean or a flux, or NaN where the value is
-  // undefined (a mean of no samples). The pooled profile's uncertainty is the block-averaged standard
-  // error over the blocks where the value is defined (NaN where fewer than two are); block profiles
-  // carry no uncertainty. An undefined value is reported as 0, with its `samples` entry 0 telling
-  // why, so that sums and fits over a profile stay finite.
+  // undefined (a mean of no samples). An undefined value is reported as 0, with its `samples` entry 0
+  // telling why, so that sums and fits over a profile stay finite.
   using BinValue = std::function<double(const BinTotals&, std::uint64_t pairs, double centre)>;
+  // Pooled over every block, with each bin's blocked-jackknife standard error over the blocks
+  // (measure/blocked_jackknife.hpp; NaN for a single block or where it cannot be measured).
   sfr::Profile pooled_profile(int slice, const std::string& coordinate, const std::string& quantity,
                               const BinValue& value_of) const;
-  sfr::Profile block_profile(int block, int slice, const std::string& coordinate, const std::string& quantity,
-                             const BinValue& value_of) const;
+  // Pooled over the blocks in `over` except those in `left_out`, without uncertainties: what the
+  // jackknife of a quantity read off the profile needs, and profiles of parts of the window.
+  sfr::Profile profile(int slice, BlockRange over, BlockRange left_out, const std::string& coordinate,
+                       const std::string& quantity, const BinValue& value_of) const;
 
   void save(std::ostream& out) const;
   // Reads a state saved by save() into bins built with the same window, axis and slices.

@@ -1,7 +1,8 @@
 #pragma once
 // The silo's discharge as a time series: the cumulative number of particles removed through the
 // orifice (Simulation::removed_count()) at the times it was recorded, and the mean flow rate over a
-// window with a block-averaged standard error, as for the velocity profiles.
+// window with its blocked-jackknife standard error over the record intervals, as for the velocity
+// profiles.
 #include <cstdint>
 #include <iosfwd>
 #include <vector>
@@ -12,8 +13,9 @@ class Simulation;
 
 struct FlowRate {
   double rate = 0.0;            // particles per tau: removed / duration
-  double standard_error = 0.0;  // over contiguous blocks of the window's records; NaN for < 2 blocks
-  int blocks = 0;
+  double standard_error = 0.0;  // blocked jackknife over the record intervals; NaN for fewer than 2
+  bool plateau = false;         // whether the blocking found its plateau (measure/blocked_jackknife.hpp)
+  int intervals = 0;            // record intervals in the window
   std::uint64_t removed = 0;    // between the first and the last record in the window
   double duration = 0.0;        // time between those records
 };
@@ -32,10 +34,8 @@ class FlowRateSeries {
   const std::vector<Record>& records() const { return records_; }
 
   // The mean rate between the first and the last record lying in [t_start, t_end] (with the frame-time
-  // tolerance of the profiles). The records' intervals are cut into `blocks` contiguous groups (fewer
-  // when there are fewer intervals), each giving one rate, for the standard error. Throws
-  // std::invalid_argument when fewer than two records lie in the window.
-  FlowRate rate(double t_start, double t_end, int blocks = 10) const;
+  // tolerance of the profiles). Throws std::invalid_argument when fewer than two records lie in it.
+  FlowRate rate(double t_start, double t_end) const;
 
   void save(std::ostream& out) const;
   void load(std::istream& in);

@@ -1,10 +1,12 @@
-#include "engine/flow_rate_profile.hpp"
+#include "measure/flow_rate_profile.hpp"
 
-#include "engine/profile_bins.hpp"
-#include "engine/profile_serialization.hpp"
+#include "measure/blocked_jackknife.hpp"
+#include "measure/profile_bins.hpp"
+#include "measure/profile_serialization.hpp"
 #include "engine/simulation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -24,8 +26,8 @@ void FlowRateSeries::record(double time, std::uint64_t removed_so_far) {
 
 void FlowRateSeries::record(const Simulation& simulation) { record(simulation.time(), simulation.removed_count()); }
 
-FlowRate FlowRateSeries::rate(double t_start, double t_end, int blocks) const {
-  const TimeBlocks window{t_start, t_end, std::max(blocks, 1)};
+FlowRate FlowRateSeries::rate(double t_start, double t_end) const {
+  const TimeBlocks window{t_start, t_end, 1};
   window.validate("flow rate");
   std::size_t first = records_.size(), last = 0;
   for (std::size_t k = 0; k < records_.size(); ++k) {
@@ -36,19 +38,23 @@ FlowRate FlowRateSeries::rate(double t_start, double t_end, int blocks) const {
   if (first == records_.size() || last == first)
     throw std::invalid_argument("flow rate: fewer than two records lie in [" + std::to_string(t_start) + ", " +
                                 std::to_string(t_end) + "]");
-  auto rate_between = [&](std::size_t a, std::size_t b) {
-    return static_cast<double>(records_[b].removed - records_[a].removed) / (records_[b].time - records_[a].time);
-  };
   FlowRate out;
   out.removed = records_[last].removed - records_[first].removed;
   out.duration = records_[last].time - records_[first].time;
-  out.rate = rate_between(first, last);
-  const std::size_t intervals = last - first;
-  out.blocks = static_cast<int>(std::min<std::size_t>(window.count, intervals));
-  std::vector<double> per_block;
-  for (int b = 0; b < out.blocks; ++b)
-    per_block.push_back(rate_between(first + intervals * b / out.blocks, first + intervals * (b + 1) / out.blocks));
-  out.standard_error = estimate_from_blocks(per_block).standard_error;
+  out.intervals = static_cast<int>(last - first);
+  // Leaving out the intervals [a, b) of the window leaves out their particles and their time.
+  const auto rate_without = [&](int a, int b) {
+    const Record& from = records_[first + a];
+    const Record& to = records_[first + b];
+    return static_cast<double>(out.removed - (to.removed - from.removed)) / (out.duration - (to.time - from.time));
+  };
+  out.rate = rate_without(0, 0);
+  out.standard_error = NAN;
+  if (out.intervals >= 2) {
+    const measure::BlockedError e = measure::blocked_jackknife(out.intervals, rate_without);
+    out.standard_error = e.standard_error;
+    out.plateau = e.plateau;
+  }
   return out;
 }
 

@@ -1,7 +1,9 @@
-// Block averaging: the standard error of a bin (or of a quantity fitted per block) is the spread of
-// its block values over sqrt(blocks). On synthetic noisy data it must cover the truth as often as
-// the Student t distribution with blocks - 1 degrees of freedom says.
-#include "engine/displacement_profiles.hpp"
+// Profile errors: the standard error of a bin, or of a quantity read off the pooled profile, is the
+// blocked jackknife over the fine time blocks. On synthetic noisy data with one block per pair of
+// frames it must cover the truth as often as a t distribution with the degrees of freedom of the
+// chosen level says: between P(|t_4| < 1) (five groups, the fewest allowed) and P(|Z| < 1).
+#include "measure/displacement_profiles.hpp"
+#include "measure/profile_uncertainty.hpp"
 #include "engine/random.hpp"
 
 #include <gtest/gtest.h>
@@ -11,16 +13,6 @@
 
 namespace sfrdem {
 namespace {
-
-TEST(BlockEstimate, MeanAndStandardErrorOfBlockValues) {
-  const std::vector<double> values{1.0, 2.0, 3.0, 4.0};
-  const BlockEstimate e = estimate_from_blocks(values);
-  EXPECT_EQ(e.blocks, 4);
-  EXPECT_DOUBLE_EQ(e.mean, 2.5);
-  // sample variance (n - 1) = 5/3; standard error = sqrt(5/3 / 4)
-  EXPECT_DOUBLE_EQ(e.standard_error, std::sqrt(5.0 / 12.0));
-  EXPECT_TRUE(std::isnan(estimate_from_blocks(std::vector<double>{1.0}).standard_error));
-}
 
 TEST(TimeBlocks, PairsGoToTheBlockOfTheirMidpoint) {
   const TimeBlocks w{120.0, 200.0, 10};
@@ -49,8 +41,9 @@ double normal(Random& random) {
 
 double true_flow(double x) { return 2.0 * std::exp(-x * x / 80.0) / std::sqrt(80.0 * std::numbers::pi); }
 
-TEST(BlockEstimate, StandardErrorCoversTheTruthAtTheStudentTRate) {
-  SiloProfileSettings settings;  // 120..200 in 10 blocks; pairs every 2 tau: 4 pairs per block
+TEST(ProfileErrors, CoverTheTruthAtTheRateOfTheirDegreesOfFreedom) {
+  SiloProfileSettings settings;  // 120..200; pairs every 2 tau, one block per pair
+  settings.window.count = 40;
   settings.heights = {10.0};
   settings.x_lo = -30.0;
   settings.x_hi = 30.0;
@@ -87,30 +80,32 @@ TEST(BlockEstimate, StandardErrorCoversTheTruthAtTheStudentTRate) {
       ASSERT_EQ(p.samples[bin], 40.0 * per_bin);
       if (std::abs(p.value[bin] - true_flow(p.position[bin])) < p.uncertainty[bin]) ++bins_covered;
     }
-    // A quantity fitted per block (issue 5 fits the half-width this way): here the mean-square width.
-    std::vector<double> widths;
-    for (const auto& block : profiles.block_velocity_profiles(0)) {
+    // A quantity read off the pooled profile: here the mean-square width.
+    const auto width2 = [](const sfr::Profile& q) {
       double weight = 0.0, second = 0.0;
-      for (std::size_t k = 0; k < block.size(); ++k) {
-        weight += block.value[k];
-        second += block.position[k] * block.position[k] * block.value[k];
+      for (std::size_t k = 0; k < q.size(); ++k) {
+        weight += q.value[k];
+        second += q.position[k] * q.position[k] * q.value[k];
       }
-      widths.push_back(second / weight);
-    }
-    const BlockEstimate width = estimate_from_blocks(widths);
-    if (std::abs(width.mean - true_width2) < width.standard_error) ++widths_covered;
+      return second / weight;
+    };
+    const measure::BlockedError width = measure::profile_quantity_error(
+        profiles.blocks(), [&](int first, int last) { return profiles.velocity_profile(0, {0, 40}, {first, last}); },
+        width2);
+    if (std::abs(width.value - true_width2) < width.standard_error) ++widths_covered;
   }
-  // Equal samples per block and Gaussian noise make (mean - truth) / standard error exactly t with 9
-  // degrees of freedom: P(|t| < 1) = 0.6567. The bins are independent, so the count covered is
-  // binomial; allow 4 of its standard deviations.
+  // The bins are independent, so the count covered is binomial; allow 4 of its standard deviations
+  // beyond either end of the bracket.
   EXPECT_NEAR(t_within_one(1), 0.5, 1e-9);  // the Cauchy distribution: 2 atan(1) / pi
-  const double p = t_within_one(9);
+  const double lowest = t_within_one(4), highest = std::erf(1.0 / std::sqrt(2.0));
   RecordProperty("bins_covered", bins_covered);
   RecordProperty("widths_covered", widths_covered);
   const double n = seeds * bins;
-  EXPECT_NEAR(bins_covered, p * n, 4.0 * std::sqrt(n * p * (1.0 - p)));
+  EXPECT_GT(bins_covered, lowest * n - 4.0 * std::sqrt(n * lowest * (1.0 - lowest)));
+  EXPECT_LT(bins_covered, highest * n + 4.0 * std::sqrt(n * highest * (1.0 - highest)));
   // The width is a ratio of noisy sums, close to normal at this noise; same binomial allowance.
-  EXPECT_NEAR(widths_covered, p * seeds, 4.0 * std::sqrt(seeds * p * (1.0 - p)));
+  EXPECT_GT(widths_covered, lowest * seeds - 4.0 * std::sqrt(seeds * lowest * (1.0 - lowest)));
+  EXPECT_LT(widths_covered, highest * seeds + 4.0 * std::sqrt(seeds * highest * (1.0 - highest)));
 }
 
 }  // namespace

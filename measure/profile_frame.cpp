@@ -1,7 +1,7 @@
-#include "engine/profile_frame.hpp"
+#include "measure/profile_frame.hpp"
 
 #include "engine/boundaries.hpp"
-#include "engine/profile_serialization.hpp"
+#include "measure/profile_serialization.hpp"
 #include "engine/simulation.hpp"
 
 #include <algorithm>

@@ -1,5 +1,7 @@
 // The silo's flow rate from the cumulative count of removed particles.
-#include "engine/flow_rate_profile.hpp"
+#include "measure/flow_rate_profile.hpp"
+
+#include "measure/blocked_jackknife.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,25 +19,30 @@ TEST(FlowRateSeries, SteadyDischargeGivesItsRateAndNoSpread) {
   EXPECT_DOUBLE_EQ(rate.rate, 90.0);
   EXPECT_EQ(rate.removed, 7200u);
   EXPECT_DOUBLE_EQ(rate.duration, 80.0);
-  EXPECT_EQ(rate.blocks, 10);
-  EXPECT_EQ(rate.standard_error, 0.0);
+  EXPECT_EQ(rate.intervals, 40);
+  EXPECT_NEAR(rate.standard_error, 0.0, 1e-12);
 }
 
-TEST(FlowRateSeries, BlockSpreadGivesTheStandardError) {
+TEST(FlowRateSeries, ErrorIsTheBlockedJackknifeOfTheIntervalRates) {
   FlowRateSeries series;
-  // Alternating blocks of 8 tau at 80 and 100 per tau; records every 2 tau.
+  // Alternating stretches of 8 tau at 80 and 100 per tau, with noise; records every 2 tau. With equal
+  // intervals the rate is the mean of the interval rates, so its error must be theirs (blocked_mean).
   std::uint64_t removed = 0;
+  std::vector<double> interval_rates;
   series.record(0.0, 0);
   for (int k = 1; k <= 40; ++k) {
-    removed += ((k - 1) / 4) % 2 ? 200 : 160;
+    const std::uint64_t n = (((k - 1) / 4) % 2 ? 200 : 160) + (k * 37) % 11;
+    removed += n;
+    interval_rates.push_back(n / 2.0);
     series.record(2.0 * k, removed);
   }
-  const FlowRate rate = series.rate(0.0, 80.0, 10);
-  EXPECT_DOUBLE_EQ(rate.rate, 90.0);
-  // Block rates 80, 100, ... : sample std sqrt(10 * 100 / 9), over sqrt(10).
-  EXPECT_NEAR(rate.standard_error, std::sqrt(1000.0 / 9.0) / std::sqrt(10.0), 1e-12);
-  // With fewer intervals than blocks, each interval is a block.
-  EXPECT_EQ(series.rate(0.0, 6.0, 10).blocks, 3);
+  const FlowRate rate = series.rate(0.0, 80.0);
+  const measure::BlockedError expected = measure::blocked_mean(interval_rates);
+  EXPECT_NEAR(rate.rate, expected.value, 1e-12);
+  EXPECT_NEAR(rate.standard_error, expected.standard_error, 1e-12);
+  EXPECT_EQ(rate.plateau, expected.plateau);
+  // One interval has no error.
+  EXPECT_TRUE(std::isnan(series.rate(0.0, 2.0).standard_error));
 }
 
 TEST(FlowRateSeries, BadRecordsAndEmptyWindowsAreRejected) {

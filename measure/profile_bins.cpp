@@ -1,6 +1,7 @@
-#include "engine/profile_bins.hpp"
+#include "measure/profile_bins.hpp"
 
-#include "engine/profile_serialization.hpp"
+#include "measure/blocked_jackknife.hpp"
+#include "measure/profile_serialization.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -43,26 +44,6 @@ int BinAxis::bin_of(double coordinate) const {
   return (k >= 0.0 && k < count) ? static_cast<int>(k) : -1;
 }
 
-BlockEstimate estimate_from_blocks(std::span<const double> per_block) {
-  BlockEstimate e;
-  e.blocks = static_cast<int>(per_block.size());
-  if (per_block.empty()) {
-    e.mean = e.standard_error = std::numeric_limits<double>::quiet_NaN();
-    return e;
-  }
-  double sum = 0.0;
-  for (double v : per_block) sum += v;
-  e.mean = sum / e.blocks;
-  if (e.blocks < 2) {
-    e.standard_error = std::numeric_limits<double>::quiet_NaN();
-    return e;
-  }
-  double squares = 0.0;
-  for (double v : per_block) squares += (v - e.mean) * (v - e.mean);
-  e.standard_error = std::sqrt(squares / (e.blocks - 1) / e.blocks);
-  return e;
-}
-
 BlockedBins::BlockedBins(TimeBlocks window, BinAxis axis, std::vector<Slice> slices)
     : window_(window), axis_(axis), slices_(std::move(slices)) {
   window_.validate("velocity profile");
@@ -99,38 +80,50 @@ double reported(double v) { return std::isnan(v) ? 0.0 : v; }
 
 sfr::Profile BlockedBins::pooled_profile(int slice, const std::string& coordinate, const std::string& quantity,
                                          const BinValue& value_of) const {
-  sfr::Profile p;
-  p.coordinate = coordinate;
-  p.quantity = quantity;
-  const std::uint64_t all_pairs = pairs();
-  std::vector<double> per_block;
+  sfr::Profile p = profile(slice, {0, window_.count}, {}, coordinate, quantity, value_of);
+  const int n = window_.count;
+  // Per bin, prefix sums over the blocks make every left-out range O(1).
+  std::vector<BinTotals> prefix(n + 1);
+  std::vector<std::uint64_t> pair_prefix(n + 1, 0);
+  for (int b = 0; b < n; ++b) pair_prefix[b + 1] = pair_prefix[b] + pairs_[b];
   for (int bin = 0; bin < axis_.count; ++bin) {
-    const double centre = axis_.centre(bin);
-    const BinTotals t = pooled(slice, bin);
-    per_block.clear();
-    for (int b = 0; b < window_.count; ++b) {
-      const double v = value_of(totals(b, slice, bin), pairs_[b], centre);
-      if (!std::isnan(v)) per_block.push_back(v);
+    double error = std::numeric_limits<double>::quiet_NaN();
+    if (n >= 2) {
+      for (int b = 0; b < n; ++b) {
+        prefix[b + 1] = prefix[b];
+        prefix[b + 1].add(totals(b, slice, bin));
+      }
+      const double centre = axis_.centre(bin);
+      const auto without = [&](int first, int last) {
+        BinTotals t = prefix[n];
+        t.count -= prefix[last].count - prefix[first].count;
+        t.sum -= prefix[last].sum - prefix[first].sum;
+        t.sum_squares -= prefix[last].sum_squares - prefix[first].sum_squares;
+        return value_of(t, pair_prefix[n] - (pair_prefix[last] - pair_prefix[first]), centre);
+      };
+      error = measure::blocked_jackknife(n, without).standard_error;
     }
-    p.position.push_back(centre);
-    p.value.push_back(reported(value_of(t, all_pairs, centre)));
-    p.uncertainty.push_back(per_block.size() >= 2 ? estimate_from_blocks(per_block).standard_error
-                                                  : std::numeric_limits<double>::quiet_NaN());
-    p.samples.push_back(static_cast<double>(t.count));
+    p.uncertainty.push_back(error);
   }
   return p;
 }
 
-sfr::Profile BlockedBins::block_profile(int block, int slice, const std::string& coordinate,
-                                        const std::string& quantity, const BinValue& value_of) const {
+sfr::Profile BlockedBins::profile(int slice, BlockRange over, BlockRange left_out, const std::string& coordinate,
+                                  const std::string& quantity, const BinValue& value_of) const {
+  const auto used = [&](int b) { return over.contains(b) && !left_out.contains(b); };
   sfr::Profile p;
   p.coordinate = coordinate;
   p.quantity = quantity;
+  std::uint64_t used_pairs = 0;
+  for (int b = 0; b < window_.count; ++b)
+    if (used(b)) used_pairs += pairs_[b];
   for (int bin = 0; bin < axis_.count; ++bin) {
+    BinTotals t;
+    for (int b = 0; b < window_.count; ++b)
+      if (used(b)) t.add(totals(b, slice, bin));
     const double centre = axis_.centre(bin);
-    const BinTotals& t = totals(block, slice, bin);
     p.position.push_back(centre);
-    p.value.push_back(reported(value_of(t, pairs_[block], centre)));
+    p.value.push_back(reported(value_of(t, used_pairs, centre)));
     p.samples.push_back(static_cast<double>(t.count));
   }
   return p;

@@ -1,6 +1,6 @@
-#include "engine/displacement_profiles.hpp"
+#include "measure/displacement_profiles.hpp"
 
-#include "engine/profile_serialization.hpp"
+#include "measure/profile_serialization.hpp"
 
 #include <cmath>
 #include <istream>
@@ -131,12 +131,9 @@ sfr::Profile SiloVelocityProfiles::velocity_profile(std::size_t height) const {
                               [](const BinTotals& t, std::uint64_t, double) { return mean_or_nan(t); });
 }
 
-std::vector<sfr::Profile> SiloVelocityProfiles::block_velocity_profiles(std::size_t height) const {
-  std::vector<sfr::Profile> out;
-  for (int b = 0; b < settings_.window.count; ++b)
-    out.push_back(bins_.block_profile(b, static_cast<int>(height), "x", "v_down",
-                                      [](const BinTotals& t, std::uint64_t, double) { return mean_or_nan(t); }));
-  return out;
+sfr::Profile SiloVelocityProfiles::velocity_profile(std::size_t height, BlockRange over, BlockRange left_out) const {
+  return bins_.profile(static_cast<int>(height), over, left_out, "x", "v_down",
+                       [](const BinTotals& t, std::uint64_t, double) { return mean_or_nan(t); });
 }
 
 namespace {
@@ -152,11 +149,8 @@ sfr::Profile SiloVelocityProfiles::flux_profile(std::size_t height) const {
   return bins_.pooled_profile(static_cast<int>(height), "x", "flux_down", silo_flux(settings_));
 }
 
-std::vector<sfr::Profile> SiloVelocityProfiles::block_flux_profiles(std::size_t height) const {
-  std::vector<sfr::Profile> out;
-  for (int b = 0; b < settings_.window.count; ++b)
-    out.push_back(bins_.block_profile(b, static_cast<int>(height), "x", "flux_down", silo_flux(settings_)));
-  return out;
+sfr::Profile SiloVelocityProfiles::flux_profile(std::size_t height, BlockRange over, BlockRange left_out) const {
+  return bins_.profile(static_cast<int>(height), over, left_out, "x", "flux_down", silo_flux(settings_));
 }
 
 namespace {
@@ -260,22 +254,12 @@ sfr::Profile CouetteVelocityProfiles::angular_profile(std::size_t slice) const {
   return bins_.pooled_profile(static_cast<int>(slice), "r", "omega/omega_w", couette_angular(settings_));
 }
 
-std::vector<sfr::Profile> CouetteVelocityProfiles::block_angular_profiles(std::size_t slice) const {
-  std::vector<sfr::Profile> out;
-  for (int b = 0; b < settings_.window.count; ++b)
-    out.push_back(bins_.block_profile(b, static_cast<int>(slice), "r", "omega/omega_w", couette_angular(settings_)));
-  return out;
-}
-
 sfr::Profile CouetteVelocityProfiles::linear_profile(std::size_t slice) const {
   return bins_.pooled_profile(static_cast<int>(slice), "r", "v_theta/v_w", couette_linear(settings_));
 }
 
-std::vector<sfr::Profile> CouetteVelocityProfiles::block_linear_profiles(std::size_t slice) const {
-  std::vector<sfr::Profile> out;
-  for (int b = 0; b < settings_.window.count; ++b)
-    out.push_back(bins_.block_profile(b, static_cast<int>(slice), "r", "v_theta/v_w", couette_linear(settings_)));
-  return out;
+sfr::Profile CouetteVelocityProfiles::linear_profile(std::size_t slice, BlockRange over, BlockRange left_out) const {
+  return bins_.profile(static_cast<int>(slice), over, left_out, "r", "v_theta/v_w", couette_linear(settings_));
 }
 
 namespace {

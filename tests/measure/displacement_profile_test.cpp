@@ -1,6 +1,6 @@
 // The displacement method of physics/dem.md §4.4 and §5.4 on synthetic frames whose velocity field is
 // known exactly: the profiles must reproduce it to rounding, whatever boundaries the particles cross.
-#include "engine/displacement_profiles.hpp"
+#include "measure/displacement_profiles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -88,7 +88,8 @@ TEST(SiloVelocityProfile, GaussianFlowIsRecoveredExactlyWithCountsPerBin) {
     // the integrals up to exp(-2 pi^2 sigma^2) (Poisson summation) and the tails beyond |x| = 75
     // (6.8 sigma at z = 30, below 1e-9 relative): sigma^2 = 2 b z, the SFR's slope L_s = 2b = 4 d.
     EXPECT_NEAR(second / weight, 4.0 * z0, 1e-8 * 4.0 * z0);
-    for (const auto& block : profiles.block_velocity_profiles(h)) {
+    for (int b = 0; b < profiles.blocks(); ++b) {
+      const sfr::Profile block = profiles.velocity_profile(h, {b, b + 1});
       EXPECT_TRUE(block.uncertainty.empty());
       for (int bin = 0; bin < 150; ++bin) {
         EXPECT_EQ(block.samples[bin], 4.0 * particles_in_bin(bin));
@@ -124,7 +125,7 @@ TEST(SiloVelocityProfile, PlugFlowCountsOnlyTheSamplesWhoseMidpointIsInTheSlice)
   }
   // The four plug samples fall in blocks 0 and 1 (pairs 0-1 and 2-3): two blocks, no spread.
   EXPECT_EQ(p.uncertainty[10], 0.0);
-  EXPECT_EQ(profiles.block_velocity_profiles(0)[2].samples[10], 0.0);
+  EXPECT_EQ(profiles.velocity_profile(0, {2, 3}).samples[10], 0.0);
 }
 
 TEST(SiloVelocityProfile, PeriodicCrossingIsUnwrappedAndMissingParticlesAreDropped) {
@@ -221,11 +222,10 @@ void expect_rigid_rotation(const CouetteVelocityProfiles& profiles) {
     EXPECT_TRUE(std::isnan(empty.uncertainty[ring]));
     EXPECT_NEAR(low.value[ring], angular_velocity(40.25 + 0.5 * ring) / 0.01, 5e-13);
   }
-  const auto blocks = profiles.block_linear_profiles();
-  ASSERT_EQ(blocks.size(), 10u);
+  ASSERT_EQ(profiles.blocks(), 10);
   for (int b = 0; b < 10; ++b) {
     EXPECT_EQ(profiles.bins().pairs(b), 30u);
-    EXPECT_EQ(blocks[b].samples[0], 8.0 * 30);
+    EXPECT_EQ(profiles.linear_profile(0, {b, b + 1}).samples[0], 8.0 * 30);
   }
 }
 
