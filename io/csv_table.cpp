@@ -3,7 +3,10 @@
 #include "measure/profile_serialization.hpp"
 #include "io/atomic_file.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -34,6 +37,40 @@ std::string CsvTable::text() const {
 
 void CsvTable::write(const std::string& path) const {
   write_atomically(path, [&](std::ostream& out) { out << text(); });
+}
+
+CsvTable CsvTable::read(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(path + ": is empty");
+  std::vector<std::string> columns;
+  std::stringstream header(line);
+  for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
+  CsvTable table(columns);
+  for (int row = 2; std::getline(in, line); ++row) {
+    if (line.empty()) continue;
+    std::vector<double> values;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) {
+      char* end = nullptr;
+      values.push_back(std::strtod(c.c_str(), &end));
+      if (c.empty() || *end != '\0') throw std::runtime_error(path + ": line " + std::to_string(row) + ": '" + c + "' is not a number");
+    }
+    if (values.size() != columns.size())
+      throw std::runtime_error(path + ": line " + std::to_string(row) + " has " + std::to_string(values.size()) +
+                               " cells, not " + std::to_string(columns.size()));
+    table.rows_.push_back(values);
+  }
+  return table;
+}
+
+std::vector<double> CsvTable::column(const std::string& name) const {
+  const auto it = std::find(columns_.begin(), columns_.end(), name);
+  if (it == columns_.end()) throw std::invalid_argument("the table has no column '" + name + "'");
+  std::vector<double> out;
+  for (const auto& row : rows_) out.push_back(row[it - columns_.begin()]);
+  return out;
 }
 
 void CsvTable::save(std::ostream& out) const {

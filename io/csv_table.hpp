@@ -12,6 +12,11 @@ class CsvTable {
   std::size_t rows() const { return rows_.size(); }
   std::string text() const;
   void write(const std::string& path) const;  // atomically
+  // A table as write() wrote it ("nan" for a missing number). Throws std::runtime_error naming the
+  // file when it cannot be read or a row has the wrong number of cells.
+  static CsvTable read(const std::string& path);
+  // Throws std::invalid_argument when the table has no such column.
+  std::vector<double> column(const std::string& name) const;
   // The rows are state of a run that is checkpointed.
   void save(std::ostream& out) const;
   void load(std::istream& in);

@@ -41,8 +41,38 @@ std::uint64_t ChapterScene::quiet_steps(const Simulation& s) const {
   return std::min(SceneRun::steps_clear_of(s, next_thermo_), SceneRun::steps_clear_of(s, outputs_->next_due()));
 }
 
+std::vector<std::string> ChapterScene::snapshot_files() const {
+  std::vector<std::string> files;
+  if (fs::is_directory(snapshot_dir_))
+    for (const auto& entry : fs::directory_iterator(snapshot_dir_))
+      if (entry.path().extension() == ".bin") files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());  // zero-padded step numbers sort in time order
+  return files;
+}
+
+void ChapterScene::remeasure(const std::string& run_dir, const nlohmann::json& run_manifest, const RunOptions& options,
+                             io::Manifest& manifest) {
+  output_dir_ = options.output_dir;
+  snapshot_dir_ = (fs::path(run_dir) / "snapshots").string();
+  if (snapshot_files().empty())
+    throw std::runtime_error(run_dir + " holds no snapshots to measure (the run needs measure.write_snapshots)");
+  nlohmann::json& results = manifest.data()["results"];
+  results = run_manifest.value("results", nlohmann::json::object());
+  const nlohmann::json& packing = results.value("packing", nlohmann::json::object());
+  packing_stats_.particles = packing.value("particles", std::uint64_t{0});
+  packing_stats_.bed_height = packing.value("bed_height", 0.0);
+  packing_stats_.bulk_fraction = packing.value("bulk_fraction", 0.0);
+  packing_stats_.mean_fraction = packing.value("mean_fraction", 0.0);
+  settled_time_ = packing.value("settled_at", 0.0);
+  restore_for_remeasure(run_dir, results);
+  results["remeasured_from"] = run_dir;
+  write_results(output_dir_, results);
+  manifest.write();
+}
+
 void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
   output_dir_ = options.output_dir;
+  snapshot_dir_ = (fs::path(output_dir_) / "snapshots").string();
   auto simulation = make_simulation(config_, options.threads);
   Simulation& sim = *simulation;
   build(sim);
@@ -114,7 +144,7 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
                      {"integrate_seconds", st.integrate_seconds},
                      {"force_seconds", st.force_seconds},
                      {"threads", options.threads}};
-  write_results(sim, output_dir_, results);
+  write_results(output_dir_, results);
   manifest.write();
 }
 

@@ -18,6 +18,8 @@ namespace sfrdem::scenarios {
 class ChapterScene : public Scenario {
  public:
   void run(const RunOptions& options, io::Manifest& manifest) override;
+  void remeasure(const std::string& run_dir, const nlohmann::json& run_manifest, const RunOptions& options,
+                 io::Manifest& manifest) override;
 
  protected:
   explicit ChapterScene(io::Config config, std::string name);
@@ -33,7 +35,11 @@ class ChapterScene : public Scenario {
   virtual void run_scene_phases(Simulation& simulation, SceneRun& run) = 0;
   virtual void save_scene_state(std::ostream& out) const = 0;
   virtual void load_scene_state(std::istream& in) = 0;
-  virtual void write_results(const Simulation& simulation, const std::string& dir, nlohmann::json& results) = 0;
+  virtual void write_results(const std::string& dir, nlohmann::json& results) = 0;
+  // What write_results needs of the run that the snapshots do not hold, from its manifest's results.
+  virtual void restore_for_remeasure(const std::string& run_dir, const nlohmann::json& results) = 0;
+  // The snapshot files written so far (or by the run being measured again), in time order.
+  std::vector<std::string> snapshot_files() const;
   // Box for dumps (LAMMPS needs one).
   virtual std::pair<Vec3, Vec3> dump_box() const = 0;
 
@@ -61,6 +67,7 @@ class ChapterScene : public Scenario {
   io::Config config_;
   std::string name_;
   std::string output_dir_;
+  std::string snapshot_dir_;  // output_dir_/snapshots, or the measured run's
   int phase_ = kFill;
   std::unique_ptr<Pourer> pourer_;
   double settle_until_ = 0.0;  // pour: end of the settle; generate and file: end of the free fall

@@ -53,4 +53,8 @@ LoadedScene load_scene(const nlohmann::json& input, const std::string& file) {
 
 LoadedScene load_scene_file(const std::string& file) { return load_scene(io::read_json_file(file), file); }
 
+void Scenario::remeasure(const std::string& run_dir, const nlohmann::json&, const RunOptions&, io::Manifest&) {
+  throw std::runtime_error(run_dir + ": this scene keeps no snapshots to measure again");
+}
+
 }  // namespace sfrdem::scenarios

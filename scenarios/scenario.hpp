@@ -29,6 +29,12 @@ class Scenario {
   virtual ~Scenario() = default;
   // Runs the scene, writing everything into options.output_dir (prepared by the caller).
   virtual void run(const RunOptions& options, io::Manifest& manifest) = 0;
+  // Measures the finished run in `run_dir` (its manifest: `run_manifest`) again from its snapshot
+  // files, as this scene's configuration says, and writes the results into options.output_dir
+  // (prepared by the caller); the run's own files are only read. Throws std::runtime_error for a scene
+  // that keeps no snapshots.
+  virtual void remeasure(const std::string& run_dir, const nlohmann::json& run_manifest, const RunOptions& options,
+                         io::Manifest& manifest);
 };
 
 struct ScenarioType {

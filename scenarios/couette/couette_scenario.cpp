@@ -226,7 +226,13 @@ class CouetteScenario : public ChapterScene {
     history_->load(in);
   }
 
-  void write_results(const Simulation& sim, const std::string& dir, nlohmann::json& results) override;
+  void write_results(const std::string& dir, nlohmann::json& results) override;
+  void restore_for_remeasure(const std::string&, const nlohmann::json& results) override {
+    const nlohmann::json& c = results.value("couette", nlohmann::json::object());
+    t_shear_ = c.value("shear_started_at", 0.0);
+    carved_ = {c.value("deleted_at_carving", std::uint64_t{0}), c.value("frozen", std::uint64_t{0}),
+               c.value("driven", std::uint64_t{0}), c.value("mobile", std::uint64_t{0})};
+  }
 
  private:
   static constexpr int kShear = kFirstScenePhase + 1, kDone = kFirstScenePhase + 2;
@@ -345,15 +351,11 @@ nlohmann::json CouetteScenario::write_history(const std::string& dir) const {
   return out;
 }
 
-void CouetteScenario::write_results(const Simulation&, const std::string& dir, nlohmann::json& results) {
+void CouetteScenario::write_results(const std::string& dir, nlohmann::json& results) {
   if (config().text("measure.from") == "snapshots") {
     profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(t_shear_));
     history_ = std::make_unique<CouetteVelocityProfiles>(history_settings(t_shear_));
-    std::vector<std::string> files;
-    for (const auto& entry : fs::directory_iterator(fs::path(dir) / "snapshots"))
-      if (entry.path().extension() == ".bin") files.push_back(entry.path().string());
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) add_frame(io::read_snapshot(f).positions);
+    for (const auto& f : snapshot_files()) add_frame(io::read_snapshot(f).positions);
   }
   io::CsvTable table({"slice_lo", "slice_hi", "r", "omega_over_omega_w", "omega_uncertainty", "v_over_v_w",
                       "v_uncertainty", "samples"});

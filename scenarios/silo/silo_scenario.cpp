@@ -197,7 +197,18 @@ class SiloScenario : public ChapterScene {
     flow_.load(in);
   }
 
-  void write_results(const Simulation& sim, const std::string& dir, nlohmann::json& results) override;
+  void write_results(const std::string& dir, nlohmann::json& results) override;
+  void restore_for_remeasure(const std::string& run_dir, const nlohmann::json& results) override {
+    const nlohmann::json& silo = results.value("silo", nlohmann::json::object());
+    t_open_ = silo.value("orifice_opened_at", 0.0);
+    reinserted_ = silo.value("reinserted", std::uint64_t{0});
+    // The discharge is not in the snapshots: the run's own record of it.
+    const std::string file = (fs::path(run_dir) / "flow_rate.csv").string();
+    const io::CsvTable table = io::CsvTable::read(file);
+    const auto times = table.column("time_since_opening"), removed = table.column("removed");
+    flow_ = FlowRateSeries{};
+    for (std::size_t k = 0; k < times.size(); ++k) flow_.record(times[k], static_cast<std::uint64_t>(std::llround(removed[k])));
+  }
 
  private:
   static constexpr int kDrain = kFirstScenePhase + 1, kDone = kFirstScenePhase + 2;
@@ -269,15 +280,11 @@ class SiloScenario : public ChapterScene {
   FlowRateSeries flow_;
 };
 
-void SiloScenario::write_results(const Simulation&, const std::string& dir, nlohmann::json& results) {
+void SiloScenario::write_results(const std::string& dir, nlohmann::json& results) {
   if (config().text("measure.from") == "snapshots") {
     // The same accumulator, fed from the files: frames in time order.
     profiles_ = std::make_unique<SiloVelocityProfiles>(profile_settings(t_open_));
-    std::vector<std::string> files;
-    for (const auto& entry : fs::directory_iterator(fs::path(dir) / "snapshots"))
-      if (entry.path().extension() == ".bin") files.push_back(entry.path().string());
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) profiles_->add_frame(io::read_snapshot(f).positions);
+    for (const auto& f : snapshot_files()) profiles_->add_frame(io::read_snapshot(f).positions);
   }
   io::CsvTable profile_table({"z", "x", "v_down", "uncertainty", "samples"});
   const auto width_heights = config().numbers("measure.width_heights");

@@ -1,0 +1,82 @@
+// `sfrdem remeasure`: a finished run measured again from its snapshots gives the very numbers it
+// measured in situ, another window gives another measurement, and nothing but measure.* and sfr.*
+// keys may change; bad requests are refused with exit 2 and nothing written.
+#include "campaign_support.hpp"
+#include "scene_fixtures.hpp"
+#include "scene_runner.hpp"
+
+#include <gtest/gtest.h>
+
+namespace sfrdem::testing {
+namespace {
+
+class Remeasure : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    couette_ = new std::string(run_scene(tiny_couette(), fresh_folder("remeasure-couette")).dir);
+    silo_ = new std::string(run_scene(tiny_silo(), fresh_folder("remeasure-silo")).dir);
+  }
+  static void TearDownTestSuite() {
+    delete couette_;
+    delete silo_;
+  }
+  static std::string* couette_;
+  static std::string* silo_;
+};
+std::string* Remeasure::couette_ = nullptr;
+std::string* Remeasure::silo_ = nullptr;
+
+TEST_F(Remeasure, TheSameSettingsGiveTheSameCouetteNumbers) {
+  const std::string out = fresh_folder("remeasured-couette");
+  const auto r = run_sfrdem({"remeasure", *couette_, "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto before = read_json(*couette_ + "/comparison.json"), after = read_json(out + "/comparison.json");
+  EXPECT_EQ(after["comparison"]["half_width_dem"], before["comparison"]["half_width_dem"]);
+  EXPECT_EQ(after["comparison"]["half_width_dem_uncertainty"], before["comparison"]["half_width_dem_uncertainty"]);
+  EXPECT_EQ(read_text(out + "/profiles.csv"), read_text(*couette_ + "/profiles.csv"));
+  EXPECT_EQ(read_text(out + "/half_width_history.csv"), read_text(*couette_ + "/half_width_history.csv"));
+  EXPECT_EQ(read_json(out + "/manifest.json")["results"]["remeasured_from"], *couette_);
+}
+
+TEST_F(Remeasure, TheSameSettingsGiveTheSameSiloNumbers) {
+  const std::string out = fresh_folder("remeasured-silo");
+  const auto r = run_sfrdem({"remeasure", *silo_, "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto before = read_json(*silo_ + "/comparison.json")["dem"], after = read_json(out + "/comparison.json")["dem"];
+  EXPECT_EQ(after["width2_slope"], before["width2_slope"]);
+  EXPECT_EQ(after["width2_slope_uncertainty"], before["width2_slope_uncertainty"]);
+  // The discharge comes back from the run's flow_rate.csv, written to 12 digits.
+  EXPECT_NEAR(after["flow_rate"]["rate"].get<double>(), before["flow_rate"]["rate"].get<double>(),
+              1e-9 * before["flow_rate"]["rate"].get<double>());
+  EXPECT_EQ(read_text(out + "/width.csv"), read_text(*silo_ + "/width.csv"));
+}
+
+TEST_F(Remeasure, AnotherWindowIsAnotherMeasurement) {
+  const std::string out = fresh_folder("remeasured-window");
+  const auto r = run_sfrdem({"remeasure", *couette_, "--out", out, "--set", "measure.window_start=5"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto after = read_json(out + "/comparison.json");
+  EXPECT_EQ(after["inputs"]["measure"]["window_start"], 5);
+  // Pairs of frames every 0.5 tau over 5..8 tau instead of 2..8 tau: half as many.
+  const auto before = read_json(*couette_ + "/comparison.json");
+  EXPECT_EQ(2 * after["dem"]["pairs_used"].get<int>(), before["dem"]["pairs_used"].get<int>());
+  EXPECT_NE(after["comparison"]["half_width_dem"], before["comparison"]["half_width_dem"]);
+}
+
+TEST_F(Remeasure, RefusesWhatWouldChangeTheRunOrOverwriteIt) {
+  const std::string out = fresh_folder("remeasured-refused");
+  auto r = run_sfrdem({"remeasure", *couette_, "--out", out, "--set", "contact.mu=0.1"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("contact.mu"), std::string::npos) << r.output;
+  r = run_sfrdem({"remeasure", *couette_, "--out", out, "--set", "measure.window_start=-3"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("measure.window_start"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "nothing is written for a refused request";
+  r = run_sfrdem({"remeasure", *couette_, "--out", *couette_});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  r = run_sfrdem({"remeasure", std::filesystem::temp_directory_path().string(), "--out", out});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+}  // namespace
+}  // namespace sfrdem::testing
