@@ -82,8 +82,9 @@ void couette_cases(std::ostringstream& md, const json& results, const std::vecto
        << human_duration(io::number_at(m, "/cost/wall_seconds")) << " |\n";
   }
   md << "\nb is the half-width of the fit ln(v/v_w) = a - (ln 2) r / b (dem.md D10) to the quantity each case names "
-        "(sfr.fit_quantity: linear = v_theta/v_w, angular = omega/omega_w), DEM errors from the spread of the time "
-        "blocks; SFR with the case's Ls and phi (chosen, not fitted).\n\n";
+        "(sfr.fit_quantity: linear = v_theta/v_w, angular = omega/omega_w), DEM errors by the blocked jackknife over "
+        "the window's time blocks (cases/<id>/comparison.json says whether it found its plateau); SFR with the case's "
+        "Ls and phi (chosen, not fitted).\n\n";
 }
 
 void friction_table(std::ostringstream& md, const json& results, const Campaign& campaign) {
@@ -161,6 +162,49 @@ void generic_table(std::ostringstream& md, const json& results, const std::vecto
   md << "\n";
 }
 
+// The replicas of each physical case combined, and the campaign's trend, where there are any.
+void replicas_section(std::ostringstream& md, const json& results) {
+  const json& groups = results.value("replica_groups", json::array());
+  bool replicated = false;
+  for (const auto& g : groups) replicated = replicated || g["cases"].size() > 1;
+  const json& trend = results.value("trend", json());
+  if (!replicated && trend.is_null()) return;
+  if (replicated) {
+    md << "## Replicas combined\n\nCases that differ only by their seed are independent runs of one case. Each "
+          "value is their mean; its error is that of the runs' own (blocked-jackknife) errors, scaled up by the Birge "
+          "ratio sqrt(chi^2 / (R - 1)) where the replicas scatter more than those errors allow; p is the chance of a "
+          "scatter at least this large if the errors are right (small p: the runs' errors are too small).\n\n";
+    std::vector<std::string> names;
+    if (!groups.empty())
+      for (const auto& [name, _] : groups[0]["observables"].items()) names.push_back(name);
+    md << "| parameters | cases |";
+    for (const auto& n : names) md << " " << n << " | Birge, p |";
+    md << "\n|---|---|";
+    for (std::size_t k = 0; k < names.size(); ++k) md << "---|---|";
+    md << "\n";
+    for (const auto& g : groups) {
+      std::string parameters;
+      for (const auto& [key, v] : g["parameters"].items()) append_item(parameters, key + " = " + value_text(v));
+      md << "| " << (parameters.empty() ? "(base)" : parameters) << " | " << g["cases"].size() << " |";
+      for (const auto& n : names) {
+        const json& o = g["observables"][n];
+        md << " " << pm(io::number_at(o, "/value"), io::number_at(o, "/uncertainty")) << " | "
+           << value(io::number_at(o, "/birge_ratio"), "{:.2f}") << ", " << value(io::number_at(o, "/consistency_p"), "{:.2f}")
+           << " |";
+      }
+      md << "\n";
+    }
+    md << "\n";
+  }
+  if (!trend.is_null())
+    md << fmt::format("**Trend**: d({})/d({}) = {} (weighted line through {} cases; chi^2 = {:.2f} for {} degrees of "
+                      "freedom, p = {:.2f}; the error is scaled up by the Birge ratio {:.2f} where above 1).\n\n",
+                      trend["observable"].get<std::string>(), trend["parameter"].get<std::string>(),
+                      pm(io::number_at(trend, "/slope"), io::number_at(trend, "/slope_uncertainty")),
+                      trend["points"].get<int>(), io::number_at(trend, "/chi2"), trend["dof"].get<int>(),
+                      io::number_at(trend, "/consistency_p"), io::number_at(trend, "/birge_ratio"));
+}
+
 void figure(std::ostringstream& md, const CampaignLayout& layout, const std::string& file, const std::string& caption) {
   if (fs::exists(fs::path(layout.root) / file)) md << "![" << caption << "](" << file << ")\n\n";
 }
@@ -189,6 +233,7 @@ json write_campaign_report(const Campaign& campaign, const CampaignLayout& layou
                     campaign.varied_keys.empty() ? std::string("nothing") : joined(campaign.varied_keys));
   if (campaign.type->name == "couette") {
     couette_cases(md, results, campaign.varied_keys);
+    replicas_section(md, results);
     if (has(s, "friction")) {
       friction_table(md, results, campaign);
       figure(md, layout, "half_width_friction.png", "half-width against mu_c, with the SFR values");
@@ -207,6 +252,7 @@ json write_campaign_report(const Campaign& campaign, const CampaignLayout& layou
     }
   } else if (campaign.type->name == "silo") {
     silo_table(md, results, campaign.varied_keys);
+    replicas_section(md, results);
     figure(md, layout, "width2.png", "W^2 against z for every case, with the SFR lines");
   } else {
     generic_table(md, results, campaign.varied_keys);

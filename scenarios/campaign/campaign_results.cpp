@@ -2,6 +2,7 @@
 
 #include "io/json_path.hpp"
 #include "io/results_folder.hpp"
+#include "scenarios/campaign/replica_groups.hpp"
 #include "scenarios/campaign/sfr_reference.hpp"
 
 #include <fmt/format.h>
@@ -68,6 +69,12 @@ json silo_metrics(const json& results) {
             {"theory", at(c, "/sfr/" + w + "_theory")}};
   }
   m["heights"] = json::array();
+  m["gaussian_variance_at"] = json::object();
+  for (const auto& h : at(c, "/heights"))
+    m["gaussian_variance_at"][fmt::format("{:g}", io::number_at(h, "/z"))] = {
+        {"dem", at(h, "/gaussian_variance_dem")},
+        {"dem_uncertainty", at(h, "/gaussian_variance_dem_uncertainty")},
+        {"sfr", at(h, "/gaussian_variance_sfr")}};
   for (const auto& h : at(c, "/heights"))
     m["heights"].push_back({{"z", at(h, "/z")},
                             {"width2_dem", at(h, "/width2_dem")},
@@ -167,6 +174,9 @@ json collect_campaign_results(const Campaign& campaign, const CampaignLayout& la
   }
   const auto s = studies(campaign);
   if (std::find(s.begin(), s.end(), "friction") != s.end()) out["sfr_reference"] = couette_sfr_reference(campaign);
+  out["replica_groups"] = replica_groups(campaign.type->name, out);
+  if (std::find(s.begin(), s.end(), "friction") != s.end())
+    out["trend"] = trend(out["replica_groups"], "contact.mu", "half_width");
   return out;
 }
 

@@ -28,14 +28,6 @@ Measurement measurement(const json& metrics, const std::string& value, const std
   return {io::number_at(metrics, value), io::number_at(metrics, uncertainty)};
 }
 
-// The Gaussian variance of the DEM profile at height z, where the run measured one.
-Measurement gaussian_variance_at(const json& metrics, double z) {
-  for (const auto& h : metrics.value("heights", json::array()))
-    if (std::abs(io::number_at(h, "/z") - z) < 1e-9)
-      return {io::number_at(h, "/gaussian_variance_dem"), io::number_at(h, "/gaussian_variance_dem_uncertainty")};
-  return {};
-}
-
 VariantResult variant_result(const StudyVariant& v, const json& entry, const std::string& scenario) {
   VariantResult r;
   r.name = v.name;
@@ -57,8 +49,8 @@ VariantResult variant_result(const StudyVariant& v, const json& entry, const std
     r.observed["width2_slope"] = measurement(m, "/width2_slope/dem", "/width2_slope/dem_uncertainty");
     r.observed["width2_intercept"] = measurement(m, "/width2_intercept/dem", "/width2_intercept/dem_uncertainty");
     r.observed["flow_rate"] = measurement(m, "/flow_rate/rate", "/flow_rate/uncertainty");
-    r.observed["gaussian_variance_10"] = gaussian_variance_at(m, 10.0);
-    r.observed["gaussian_variance_30"] = gaussian_variance_at(m, 30.0);
+    r.observed["gaussian_variance_10"] = measurement(m, "/gaussian_variance_at/10/dem", "/gaussian_variance_at/10/dem_uncertainty");
+    r.observed["gaussian_variance_30"] = measurement(m, "/gaussian_variance_at/30/dem", "/gaussian_variance_at/30/dem_uncertainty");
     r.particles = io::number_at(m, "/packing/particles");
   }
   return r;
