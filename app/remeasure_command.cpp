@@ -1,6 +1,7 @@
 // sfrdem remeasure RUN_DIR [--out DIR] [--set KEY=VALUE ...] [--force]: measure a finished run again
 // from its snapshot files, with another window, other bins or other SFR settings, into a new folder.
 #include "app/command.hpp"
+#include "app/recorded_outcome.hpp"
 #include "io/config_error.hpp"
 #include "io/results_folder.hpp"
 #include "scenarios/scenario.hpp"
@@ -8,7 +9,6 @@
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
-#include <iostream>
 
 namespace sfrdem::app {
 namespace {
@@ -60,16 +60,7 @@ void remeasure(const RemeasureArguments& a) {
   io::Manifest manifest(out, options.build, manifest_file, scene.config.json());
   manifest.data()["remeasure_settings"] = a.settings;
   spdlog::info("{}: measuring {} again -> {}", scene.type->name, a.run, out);
-  try {
-    scene.scenario->remeasure(a.run, run_manifest, options, manifest);
-  } catch (const std::exception& e) {
-    manifest.set_status(std::string("failed: ") + e.what());
-    manifest.write();
-    throw;
-  }
-  manifest.set_status("finished");
-  manifest.write();
-  std::cout << "results in " << out << "\n";
+  run_recording_outcome(manifest, out, [&] { scene.scenario->remeasure(a.run, run_manifest, options, manifest); });
 }
 
 const CommandRegistration registration{"remeasure", [](CLI::App& program) {

@@ -1,13 +1,12 @@
 // sfrdem run FILE.json [--out DIR] [--threads N] [--force]
 #include "app/command.hpp"
-#include "scenarios/run/interrupt.hpp"
+#include "app/recorded_outcome.hpp"
 #include "scenarios/run/scene_run.hpp"
 #include "scenarios/scenario.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
-#include <iostream>
 
 namespace sfrdem::app {
 namespace {
@@ -59,20 +58,7 @@ void run_scene(const RunArguments& a) {
   manifest.data()["threads"] = a.threads;
   manifest.write();
   spdlog::info("{} '{}' -> {}{}", scene.type->name, a.file, out, resume ? " (resuming)" : "");
-  try {
-    scene.scenario->run(options, manifest);
-  } catch (const scenarios::Interrupted& e) {
-    manifest.set_status("interrupted: " + std::string(e.what()) + "; continue with --resume " + out);
-    manifest.write();
-    throw;
-  } catch (const std::exception& e) {
-    manifest.set_status(std::string("failed: ") + e.what());
-    manifest.write();
-    throw;
-  }
-  manifest.set_status("finished");
-  manifest.write();
-  std::cout << "results in " << out << "\n";
+  run_recording_outcome(manifest, out, [&] { scene.scenario->run(options, manifest); });
 }
 
 const CommandRegistration registration{"run", [](CLI::App& program) {
