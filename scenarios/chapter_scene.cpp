@@ -153,8 +153,8 @@ void ChapterScene::make_packing(Simulation& sim, SceneRun& run) {
   if (phase_ == kFill) {
     if (!pourer_) {
       pourer_ = std::make_unique<Pourer>(pour_settings(), sim.time());
-      spdlog::info("{}: pouring {} particles at {}/tau; the last is due at t = {:.1f} tau", name_, particle_count(),
-                   config_.number("packing.pour.rate"), pourer_->scheduled_end());
+      spdlog::info("{}: pouring {} particles at {:.4g}/tau; the last is due at t = {:.1f} tau", name_, particle_count(),
+                   pour_rate(), pourer_->scheduled_end());
     }
     run.advance(
         "pour", INFINITY,
@@ -224,7 +224,7 @@ PourSettings ChapterScene::pour_settings() const {
   pour.region = fill_region();
   pour.region.z_lo = config_.number("packing.pour.z_lo");
   pour.region.z_hi = config_.number("packing.pour.z_hi");
-  pour.rate = config_.number("packing.pour.rate");
+  pour.rate = pour_rate();
   pour.interval = config_.number("packing.pour.interval");
   pour.count = particle_count();
   pour.diameter = config_.number("particles.diameter");

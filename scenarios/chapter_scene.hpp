@@ -29,6 +29,8 @@ class ChapterScene : public Scenario {
   // Where the packing goes: the generator fills it, the pour inserts at its top.
   virtual FillRegion fill_region() const = 0;
   virtual std::uint64_t particle_count() const = 0;
+  // Particles poured per tau (packing.pour.rate unless the scene scales it to the region it fills).
+  virtual double pour_rate() const { return config_.number("packing.pour.rate"); }
   // Called once, when the packing has settled (before the scene's own phases).
   virtual void on_packing_settled(Simulation&) {}
   // The scene's phases after the packing; `run` can checkpoint and is interrupted through it.

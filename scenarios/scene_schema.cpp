@@ -11,7 +11,7 @@ io::Schema packing_schema(double pour_rate, double pour_z, double settle_time) {
   s.text("packing.method", "pour", {"pour", "generate", "file"},
          "pour as the thesis did; generate a loose random fill of only the kept region and settle it; or "
          "start from a saved packing (packing.file)");
-  s.number("packing.pour.rate", pour_rate, "1/tau", Range::positive(), "pour: particles inserted per tau");
+  s.number("packing.pour.rate", pour_rate, "1/tau", Range::positive(), "pour: particles inserted per tau (a Couette wedge: per full container, so the same per area)");
   s.number("packing.pour.z_lo", pour_z - 1.0, "d", Range::any(), "pour: bottom of the insertion slab");
   s.number("packing.pour.z_hi", pour_z + 1.0, "d", Range::any(), "pour: top of the insertion slab");
   s.number("packing.pour.interval", 0.02, "tau", Range::positive(), "pour: time between insertion events");

@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 namespace sfrdem::scenarios {
 namespace {
@@ -43,6 +44,10 @@ io::Schema couette_schema() {
   s.number("geometry.wedge_angle", 360.0, "degrees", Range::left_open(0.0, 360.0),
            "simulate this angle of the ring with rotationally periodic faces (360: the full ring)");
   s.number("geometry.floor_friction", 0.0, "", Range::non_negative(), "friction of the floor (the thesis: frictionless)");
+  s.nullable_number("geometry.fill_inner_radius", "d", Range::positive(),
+                    "a poured packing fills in to this radius, behind a wall that goes at the carving, so that the "
+                    "driven band is carved from the bulk as in the thesis's ring (a wedge cannot reach the axis); "
+                    "null: the axis for the ring, r_in - band for a wedge");
   s.nullable_number("geometry.wall_friction", "", Range::non_negative(),
                     "friction of the container and the inner wall; null: contact.mu (the thesis)");
   s.integer("particles.count", 160000, Range::at_least(1),
@@ -110,6 +115,17 @@ class CouetteScenario : public ChapterScene {
     // core is left out from the start, behind the inner wall, as a generated packing does anyway. A
     // packing read from a file brings its own core, or lack of one; the wall comes at the carving.
     core_excluded_ = generated_ || wedge_ < 2.0 * M_PI - 1e-12;
+    fill_inner_ = core_excluded_ ? r_in_ - band_ : 0.0;
+    if (!c.is_null("geometry.fill_inner_radius")) {
+      const std::string key = "geometry.fill_inner_radius";
+      if (c.text("packing.method") != "pour")
+        c.error(key, "applies to poured packings only (generate fills the kept annulus, a file brings its own)");
+      fill_inner_ = c.number(key);
+      if (fill_inner_ > r_in_ - band_ + 1e-9) c.error(key, "must not exceed r_in - band (the core is deleted below it)");
+      // Closer to the axis a particle would meet its own periodic image across the wedge.
+      if (wedge_ < 2.0 * M_PI - 1e-12 && fill_inner_ * wedge_ < 3.0)
+        c.error(key, "is too close to the axis for the wedge: the arc there, r times the angle, must be at least 3 d");
+    }
     profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(0.0));
     history_ = std::make_unique<CouetteVelocityProfiles>(history_settings(0.0));
   }
@@ -142,9 +158,13 @@ class CouetteScenario : public ChapterScene {
     floor.coefficients = wall_coefficients(config().number("geometry.floor_friction"));
     sim.add_wall(floor);
     Wall inner = cylinder("inner wall", r_in_ - band_, CylinderWall::Side::outside);
-    inner.enabled = core_excluded_;  // the thesis adds it when the core is deleted
+    inner.enabled = fill_inner_ >= r_in_ - band_ - 1e-9;  // the thesis adds it when the core is deleted
     inner_wall_ = sim.walls().size();
     sim.add_wall(inner);
+    if (fill_inner_ > 0.0 && !inner.enabled) {
+      fill_wall_ = sim.walls().size();
+      sim.add_wall(cylinder("fill wall", fill_inner_, CylinderWall::Side::outside));
+    }
     if (wedge_ < 2.0 * M_PI - 1e-12) sim.boundaries().set_wedge(wedge_, Vec3::Zero());
   }
 
@@ -153,7 +173,7 @@ class CouetteScenario : public ChapterScene {
   FillRegion fill_region() const override {
     FillRegion r;
     r.shape = FillRegion::Shape::annulus;
-    r.r_lo = core_excluded_ ? r_in_ - band_ : 0.0;
+    r.r_lo = fill_inner_;
     r.r_hi = generated_ ? r_out_ + frozen_ : container_;
     r.angle = wedge_ < 2.0 * M_PI - 1e-12 ? wedge_ : 2.0 * M_PI;
     r.z_lo = 0.0;
@@ -163,6 +183,10 @@ class CouetteScenario : public ChapterScene {
  public:
   double core() const { return r_in_ - band_; }
   double rim() const { return r_out_ + frozen_; }
+  // The rate is the thesis's for the whole container: a wedge or annulus gets the same rate per area.
+  double pour_rate() const override {
+    return config().number("packing.pour.rate") * fill_region().base_area() / (M_PI * container_ * container_);
+  }
   std::uint64_t particle_count() const override {
     // The thesis's number per unit floor area, over the region filled.
     const double full = M_PI * container_ * container_;
@@ -185,6 +209,7 @@ class CouetteScenario : public ChapterScene {
       run.checkpoint();
     }
     sim.set_wall_enabled(inner_wall_, true);
+    if (fill_wall_) sim.set_wall_enabled(*fill_wall_, false);  // nothing is left behind it after the carving
     sim.driven_motion() = DrivenMotion{Vec3::Zero(), Vec3::UnitZ(), omega_, Vec3::Zero()};
     if (phase() == kShear) {
       if (config().boolean("measure.write_snapshots")) fs::create_directories(fs::path(output_dir()) / "snapshots");
@@ -303,7 +328,9 @@ class CouetteScenario : public ChapterScene {
   double container_, r_in_, r_out_, band_, frozen_, omega_, wedge_;
   double duration_, window_lo_, window_hi_, frame_every_, history_block_, fit_lo_, fit_hi_;
   bool generated_, core_excluded_;
+  double fill_inner_ = 0.0;  // the fill reaches in to this radius
   std::size_t inner_wall_ = 0;
+  std::optional<std::size_t> fill_wall_;
   double t_shear_ = 0.0, next_frame_ = 0.0;
   Carving carved_;
   std::unique_ptr<CouetteVelocityProfiles> profiles_;
@@ -417,7 +444,7 @@ const ScenarioRegistration registration{{
       const FillRegion filled = scene.fill_region();
       const double kept_share = std::min(1.0, (std::pow(scene.rim(), 2) - std::pow(scene.core(), 2)) /
                                                   (filled.r_hi * filled.r_hi - filled.r_lo * filled.r_lo));
-      const double fill = c.text("packing.method") == "pour" ? 0.5 * n / c.number("packing.pour.rate") : 0.0;
+      const double fill = c.text("packing.method") == "pour" ? 0.5 * n / scene.pour_rate() : 0.0;
       return ((packing_tau(c, n, filled.base_area()) - fill) + 0.5 * fill + kept_share * shear) * n / dt;
     },
     {"shear.", "measure.", "sfr.", "output."},

@@ -104,3 +104,33 @@ TEST_F(TinyCouette, AngularVelocityDecaysAwayFromTheInnerWall) {
 
 }  // namespace
 }  // namespace sfrdem::testing
+
+namespace sfrdem::testing {
+namespace {
+
+// A wedge poured as the thesis pours its ring: the fill reaches in behind a temporary wall, at the
+// ring's rate per area, and the carving takes the band out of the bulk.
+TEST(CouettePour, AWedgeFillsInToItsFillRadiusAtTheRingsRatePerArea) {
+  nlohmann::json scene = tiny_couette();
+  scene["packing"] = {{"method", "pour"}, {"pour", {{"rate", 400}, {"z_lo", 8}, {"z_hi", 10}}}, {"settle_time", 2}};
+  scene["geometry"]["fill_inner_radius"] = 4;
+  scene["shear"]["duration"] = 1;
+  scene["measure"] = {{"window_start", 0}, {"window_end", 1}, {"snapshot_every", 0.5}, {"slice_lo", 1},
+                      {"slice_hi", 3.5}, {"height_slices", {1, 2}}, {"fit_lo", 11}, {"fit_hi", 14}};
+  const SceneOutcome out = run_scene(scene, fresh_folder("couette-wedge-pour"));
+  const auto& results = out.manifest["results"];
+  // 4,600 spheres per full container of radius 17 d; the 60 degree wedge from 4 d holds (17^2 - 4^2) / 17^2 / 6
+  // of its area: 724 spheres, poured at 400 times that share, 63 per tau (0.44 per d^2 per tau, near the
+  // thesis's 0.38), so the last enters after 11.5 tau; then 2 tau of settling (insertions every 0.02 tau).
+  const double share = (17.0 * 17.0 - 4.0 * 4.0) / (17.0 * 17.0) / 6.0;
+  EXPECT_EQ(results["packing"]["particles"], 724);
+  EXPECT_NEAR(results["packing"]["settled_at"].get<double>(), 724 / (400 * share) + 2.0, 0.05);
+  // The particles between the fill radius and the core (r_in - band = 8 d) go at the carving.
+  EXPECT_GT(results["couette"]["deleted_at_carving"].get<int>(), 50);
+  EXPECT_EQ(results["couette"]["mobile"].get<int>() + results["couette"]["driven"].get<int>() +
+                results["couette"]["frozen"].get<int>() + results["couette"]["deleted_at_carving"].get<int>(),
+            724);
+}
+
+}  // namespace
+}  // namespace sfrdem::testing

@@ -68,6 +68,15 @@ TEST(BadInput, WedgeAngleOutsideTheCircle) {
   expect_refused({{"scenario", "couette"}, {"geometry", {{"wedge_angle", 0}}}}, "geometry.wedge_angle", "out of range");
   expect_refused({{"scenario", "couette"}, {"geometry", {{"wedge_angle", 400}}}}, "geometry.wedge_angle", "out of range");
 }
+TEST(BadInput, FillInnerRadiusOnlyForPoursAndClearOfTheAxis) {
+  expect_refused({{"scenario", "couette"}, {"packing", {{"method", "generate"}}}, {"geometry", {{"fill_inner_radius", 20}}}},
+                 "geometry.fill_inner_radius", "poured packings only");
+  expect_refused({{"scenario", "couette"}, {"geometry", {{"fill_inner_radius", 38}}}}, "geometry.fill_inner_radius",
+                 "must not exceed r_in - band");
+  // 30 degrees at r = 5 d is an arc of 2.6 d: a particle there would meet its own image.
+  expect_refused({{"scenario", "couette"}, {"geometry", {{"wedge_angle", 30}, {"fill_inner_radius", 5}}}},
+                 "geometry.fill_inner_radius", "too close to the axis");
+}
 
 #ifdef SFRDEM_BINARY
 int run_binary(const std::string& arguments) {
