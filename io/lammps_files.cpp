@@ -158,6 +158,9 @@ std::vector<DumpTable> read_lammps_dump_tables(const std::string& path, std::siz
       if (!in.next(line)) in.fail("missing atom count");
       atoms = std::stoll(line);
     } else if (s.rfind("ITEM: BOX BOUNDS", 0) == 0) {
+      std::istringstream flags(s.substr(16));
+      std::string flag;
+      for (int a = 0; a < 3 && flags >> flag; ++a) frame.periodic[a] = flag == "pp";
       for (int a = 0; a < 3; ++a) {
         if (!in.next(line)) in.fail("missing box bounds");
         std::istringstream r(line);
@@ -181,6 +184,25 @@ std::vector<DumpTable> read_lammps_dump_tables(const std::string& path, std::siz
   }
   if (frames.empty()) in.fail("no ITEM: ATOMS section");
   return frames;
+}
+
+PositionFrame position_frame_of(const DumpTable& t, double dt, const std::string& path) {
+  const auto either = [&](const char* a, const char* b) { return t.column(a) >= 0 ? t.column(a) : t.column(b); };
+  const int cid = t.column("id"), cx = either("x", "xu"), cy = either("y", "yu"), cz = either("z", "zu");
+  if (cid < 0 || cx < 0 || cy < 0 || cz < 0)
+    throw std::runtime_error(path + ": the ATOMS columns must include id and x, y, z (or xu, yu, zu)");
+  PositionFrame f;
+  f.step = static_cast<std::uint64_t>(t.timestep);
+  f.time = static_cast<double>(t.timestep) * dt;
+  f.images.periodic = t.periodic;
+  // Only the periodic lengths matter; a shrink-wrapped axis changes its bounds from frame to frame.
+  for (int a = 0; a < 3; ++a)
+    if (t.periodic[a]) f.images.lo[a] = t.box_lo[a], f.images.hi[a] = t.box_hi[a];
+  for (const auto& row : t.rows) {
+    f.id.push_back(static_cast<std::uint64_t>(row[cid]));
+    f.x.push_back(Vec3(row[cx], row[cy], row[cz]));
+  }
+  return f;
 }
 
 LammpsParticles read_lammps_dump(const std::string& path) {

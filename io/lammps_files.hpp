@@ -3,6 +3,7 @@
 // text dump as initial particles, and write text dumps that OVITO and LAMMPS tools read.
 // Files ending in .gz are read through zlib.
 #include "engine/particle_store.hpp"
+#include "measure/profile_frame.hpp"
 
 #include <array>
 #include <cstdint>
@@ -30,11 +31,16 @@ LammpsParticles read_lammps_dump(const std::string& path);
 struct DumpTable {
   long long timestep = 0;
   Vec3 box_lo = Vec3::Zero(), box_hi = Vec3::Zero();
+  std::array<bool, 3> periodic{false, false, false};  // from the BOX BOUNDS flags ("pp")
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
   int column(const std::string& name) const;  // -1 when absent
 };
 std::vector<DumpTable> read_lammps_dump_tables(const std::string& path, std::size_t max_frames = SIZE_MAX);
+
+// A dump frame as the displacement method sees it: ids and positions at time timestep x dt, the
+// periodic axes from the box. Throws std::runtime_error naming `path` without id, x, y and z columns.
+PositionFrame position_frame_of(const DumpTable& table, double dt, const std::string& path);
 
 struct DumpFrame {
   long long timestep;

@@ -3,6 +3,7 @@
 #include "measure/profile_serialization.hpp"
 #include "io/atomic_file.hpp"
 #include "io/lammps_files.hpp"
+#include "io/snapshot_file.hpp"
 #include "scenarios/packing/loose_fill.hpp"
 #include "scenarios/run/interrupt.hpp"
 #include "scenarios/scene_builder.hpp"
@@ -41,23 +42,36 @@ std::uint64_t ChapterScene::quiet_steps(const Simulation& s) const {
   return std::min(SceneRun::steps_clear_of(s, next_thermo_), SceneRun::steps_clear_of(s, outputs_->next_due()));
 }
 
-std::vector<std::string> ChapterScene::snapshot_files() const {
+void ChapterScene::for_each_frame(const std::function<void(PositionFrame)>& use) const {
   std::vector<std::string> files;
-  if (fs::is_directory(snapshot_dir_))
-    for (const auto& entry : fs::directory_iterator(snapshot_dir_))
-      if (entry.path().extension() == ".bin") files.push_back(entry.path().string());
-  std::sort(files.begin(), files.end());  // zero-padded step numbers sort in time order
-  return files;
+  if (fs::is_directory(frames_)) {
+    for (const auto& entry : fs::directory_iterator(frames_))
+      if (entry.is_regular_file()) files.push_back(entry.path().string());
+  } else if (fs::is_regular_file(frames_)) {
+    files.push_back(frames_);
+  }
+  std::vector<std::string> snapshots;
+  for (const auto& f : files)
+    if (fs::path(f).extension() == ".bin") snapshots.push_back(f);
+  if (!snapshots.empty()) {
+    std::sort(snapshots.begin(), snapshots.end());  // zero-padded step numbers sort in time order
+    for (const auto& f : snapshots) use(io::read_snapshot(f).positions);
+    return;
+  }
+  // LAMMPS dumps: files in the order of their first timestep, each read whole only when its turn comes.
+  std::vector<std::pair<long long, std::string>> dumps;
+  for (const auto& f : files) dumps.emplace_back(io::read_lammps_dump_tables(f, 1).front().timestep, f);
+  std::sort(dumps.begin(), dumps.end());
+  const double dt = config_.number("time.dt");
+  for (const auto& [first, f] : dumps)
+    for (const auto& table : io::read_lammps_dump_tables(f)) {
+      PositionFrame frame = io::position_frame_of(table, dt, f);
+      frame.images.wedge_angle = wedge_angle();
+      use(std::move(frame));
+    }
 }
 
-void ChapterScene::remeasure(const std::string& run_dir, const nlohmann::json& run_manifest, const RunOptions& options,
-                             io::Manifest& manifest) {
-  output_dir_ = options.output_dir;
-  snapshot_dir_ = (fs::path(run_dir) / "snapshots").string();
-  if (snapshot_files().empty())
-    throw std::runtime_error(run_dir + " holds no snapshots to measure (the run needs measure.write_snapshots)");
-  nlohmann::json& results = manifest.data()["results"];
-  results = run_manifest.value("results", nlohmann::json::object());
+void ChapterScene::measure_again(const std::string& run_dir, nlohmann::json results, io::Manifest& manifest) {
   const nlohmann::json& packing = results.value("packing", nlohmann::json::object());
   packing_stats_.particles = packing.value("particles", std::uint64_t{0});
   packing_stats_.bed_height = packing.value("bed_height", 0.0);
@@ -65,14 +79,35 @@ void ChapterScene::remeasure(const std::string& run_dir, const nlohmann::json& r
   packing_stats_.mean_fraction = packing.value("mean_fraction", 0.0);
   settled_time_ = packing.value("settled_at", 0.0);
   restore_for_remeasure(run_dir, results);
-  results["remeasured_from"] = run_dir;
   write_results(output_dir_, results);
+  manifest.data()["results"] = results;
   manifest.write();
+}
+
+void ChapterScene::remeasure(const std::string& run_dir, const nlohmann::json& run_manifest, const RunOptions& options,
+                             io::Manifest& manifest) {
+  output_dir_ = options.output_dir;
+  frames_ = (fs::path(run_dir) / "snapshots").string();
+  if (!fs::is_directory(frames_) || fs::is_empty(frames_))
+    throw std::runtime_error(run_dir + " holds no snapshots to measure (the run needs measure.write_snapshots)");
+  nlohmann::json results = run_manifest.value("results", nlohmann::json::object());
+  results["remeasured_from"] = run_dir;
+  measure_again(run_dir, results, manifest);
+}
+
+void ChapterScene::measure_frames(const std::string& frames, double start, const RunOptions& options,
+                                  io::Manifest& manifest) {
+  output_dir_ = options.output_dir;
+  frames_ = frames;
+  // The scene's own results block, as far as frames can say: when its shear or drain began.
+  const nlohmann::json results = {{"measured_frames", frames},
+                                  {name_, {{"shear_started_at", start}, {"orifice_opened_at", start}}}};
+  measure_again("", results, manifest);
 }
 
 void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
   output_dir_ = options.output_dir;
-  snapshot_dir_ = (fs::path(output_dir_) / "snapshots").string();
+  frames_ = (fs::path(output_dir_) / "snapshots").string();
   auto simulation = make_simulation(config_, options.threads);
   Simulation& sim = *simulation;
   build(sim);

@@ -3,6 +3,7 @@
 // generator, or read from a file, and settled; then the scene's own phases; thermo output, particle
 // files, checkpoints and resume. A scene supplies its geometry and its phases through the hooks.
 #include "engine/simulation.hpp"
+#include "measure/profile_frame.hpp"
 #include "io/csv_table.hpp"
 #include "scenarios/packing/packing_stats.hpp"
 #include "scenarios/packing/pour.hpp"
@@ -10,6 +11,7 @@
 #include "scenarios/run/scene_run.hpp"
 #include "scenarios/scenario.hpp"
 
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -20,6 +22,7 @@ class ChapterScene : public Scenario {
   void run(const RunOptions& options, io::Manifest& manifest) override;
   void remeasure(const std::string& run_dir, const nlohmann::json& run_manifest, const RunOptions& options,
                  io::Manifest& manifest) override;
+  void measure_frames(const std::string& frames, double start, const RunOptions& options, io::Manifest& manifest) override;
 
  protected:
   explicit ChapterScene(io::Config config, std::string name);
@@ -38,10 +41,15 @@ class ChapterScene : public Scenario {
   virtual void save_scene_state(std::ostream& out) const = 0;
   virtual void load_scene_state(std::istream& in) = 0;
   virtual void write_results(const std::string& dir, nlohmann::json& results) = 0;
-  // What write_results needs of the run that the snapshots do not hold, from its manifest's results.
+  // What write_results needs of the run that the frames do not hold, from its manifest's results (and
+  // its folder; empty for frames from elsewhere).
   virtual void restore_for_remeasure(const std::string& run_dir, const nlohmann::json& results) = 0;
-  // The snapshot files written so far (or by the run being measured again), in time order.
-  std::vector<std::string> snapshot_files() const;
+  // The frames of the shear or drain in time order: this run's snapshot files, those of the run being
+  // measured again, or LAMMPS text dumps (time = timestep x time.dt; a file may hold several frames).
+  void for_each_frame(const std::function<void(PositionFrame)>& use) const;
+  // The rotational periodicity of the scene's frames (0: none), which a dump from another program
+  // does not record: a wedge's remap is then undone as for the scene's own snapshots.
+  virtual double wedge_angle() const { return 0.0; }
   // Box for dumps (LAMMPS needs one).
   virtual std::pair<Vec3, Vec3> dump_box() const = 0;
 
@@ -69,7 +77,8 @@ class ChapterScene : public Scenario {
   io::Config config_;
   std::string name_;
   std::string output_dir_;
-  std::string snapshot_dir_;  // output_dir_/snapshots, or the measured run's
+  std::string frames_;  // output_dir_/snapshots, the measured run's, or frames from elsewhere
+  void measure_again(const std::string& run_dir, nlohmann::json results, io::Manifest& manifest);
   int phase_ = kFill;
   std::unique_ptr<Pourer> pourer_;
   double settle_until_ = 0.0;  // pour: end of the settle; generate and file: end of the free fall

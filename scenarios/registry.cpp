@@ -57,4 +57,8 @@ void Scenario::remeasure(const std::string& run_dir, const nlohmann::json&, cons
   throw std::runtime_error(run_dir + ": this scene keeps no snapshots to measure again");
 }
 
+void Scenario::measure_frames(const std::string& frames, double, const RunOptions&, io::Manifest&) {
+  throw std::runtime_error(frames + ": this scene has no measurement of frames");
+}
+
 }  // namespace sfrdem::scenarios

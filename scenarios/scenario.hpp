@@ -35,6 +35,9 @@ class Scenario {
   // that keeps no snapshots.
   virtual void remeasure(const std::string& run_dir, const nlohmann::json& run_manifest, const RunOptions& options,
                          io::Manifest& manifest);
+  // Measures frames from elsewhere (a folder of snapshots or of LAMMPS text dumps, or one dump file),
+  // whose shear or drain began at `start` tau, as this scene's configuration says.
+  virtual void measure_frames(const std::string& frames, double start, const RunOptions& options, io::Manifest& manifest);
 };
 
 struct ScenarioType {

@@ -182,6 +182,7 @@ class CouetteScenario : public ChapterScene {
 
  public:
   double core() const { return r_in_ - band_; }
+  double wedge_angle() const override { return wedge_ < 2.0 * M_PI - 1e-12 ? wedge_ : 0.0; }
   double rim() const { return r_out_ + frozen_; }
   // The rate is the thesis's for the whole container: a wedge or annulus gets the same rate per area.
   double pour_rate() const override {
@@ -382,7 +383,7 @@ void CouetteScenario::write_results(const std::string& dir, nlohmann::json& resu
   if (config().text("measure.from") == "snapshots") {
     profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(t_shear_));
     history_ = std::make_unique<CouetteVelocityProfiles>(history_settings(t_shear_));
-    for (const auto& f : snapshot_files()) add_frame(io::read_snapshot(f).positions);
+    for_each_frame([&](PositionFrame f) { add_frame(std::move(f)); });
   }
   io::CsvTable table({"slice_lo", "slice_hi", "r", "omega_over_omega_w", "omega_uncertainty", "v_over_v_w",
                       "v_uncertainty", "samples"});

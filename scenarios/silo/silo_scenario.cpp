@@ -202,11 +202,13 @@ class SiloScenario : public ChapterScene {
     const nlohmann::json& silo = results.value("silo", nlohmann::json::object());
     t_open_ = silo.value("orifice_opened_at", 0.0);
     reinserted_ = silo.value("reinserted", std::uint64_t{0});
-    // The discharge is not in the snapshots: the run's own record of it.
-    const std::string file = (fs::path(run_dir) / "flow_rate.csv").string();
-    const io::CsvTable table = io::CsvTable::read(file);
-    const auto times = table.column("time_since_opening"), removed = table.column("removed");
+    // The discharge: the run's own record of it, or for frames from elsewhere the particles missing
+    // from each frame (deletion without reinsertion).
     flow_ = FlowRateSeries{};
+    flow_from_frames_ = run_dir.empty();
+    if (flow_from_frames_) return;
+    const io::CsvTable table = io::CsvTable::read((fs::path(run_dir) / "flow_rate.csv").string());
+    const auto times = table.column("time_since_opening"), removed = table.column("removed");
     for (std::size_t k = 0; k < times.size(); ++k) flow_.record(times[k], static_cast<std::uint64_t>(std::llround(removed[k])));
   }
 
@@ -278,13 +280,21 @@ class SiloScenario : public ChapterScene {
   Random reinsert_random_{12345};
   std::unique_ptr<SiloVelocityProfiles> profiles_;
   FlowRateSeries flow_;
+  bool flow_from_frames_ = false;
 };
 
 void SiloScenario::write_results(const std::string& dir, nlohmann::json& results) {
   if (config().text("measure.from") == "snapshots") {
     // The same accumulator, fed from the files: frames in time order.
     profiles_ = std::make_unique<SiloVelocityProfiles>(profile_settings(t_open_));
-    for (const auto& f : snapshot_files()) profiles_->add_frame(io::read_snapshot(f).positions);
+    std::size_t first_count = 0;
+    for_each_frame([&](PositionFrame f) {
+      if (flow_from_frames_ && f.time >= t_open_ - 1e-9) {
+        if (flow_.records().empty()) first_count = f.size();
+        flow_.record(f.time - t_open_, first_count - std::min(first_count, f.size()));
+      }
+      profiles_->add_frame(std::move(f));
+    });
   }
   io::CsvTable profile_table({"z", "x", "v_down", "uncertainty", "samples"});
   const auto width_heights = config().numbers("measure.width_heights");

@@ -5,7 +5,14 @@
 #include "scene_fixtures.hpp"
 #include "scene_runner.hpp"
 
+#include "io/lammps_files.hpp"
+#include "io/snapshot_file.hpp"
+
 #include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <fstream>
 
 namespace sfrdem::testing {
 namespace {
@@ -76,6 +83,37 @@ TEST_F(Remeasure, RefusesWhatWouldChangeTheRunOrOverwriteIt) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   r = run_sfrdem({"remeasure", std::filesystem::temp_directory_path().string(), "--out", out});
   EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+// Another engine's frames measured like for like: the run's own snapshots written out as LAMMPS text
+// dumps (17 digits, so the positions are exact; times come back as timestep x dt, within rounding of
+// the run's summed clock) and measured with `sfrdem measure` give the run's own numbers.
+TEST_F(Remeasure, LammpsDumpsOfTheSameFramesGiveTheSameNumbers) {
+  const std::string dumps = fresh_folder("lammps-dumps");
+  std::filesystem::create_directories(dumps);
+  for (const auto& entry : std::filesystem::directory_iterator(*couette_ + "/snapshots")) {
+    const io::SnapshotFrame f = io::read_snapshot(entry.path().string());
+    ParticleStore store;
+    for (std::size_t k = 0; k < f.positions.size(); ++k) {
+      ParticleState p;
+      p.id = f.positions.id[k];
+      p.x = f.positions.x[k];
+      store.add(p);
+    }
+    std::ofstream out(dumps + "/dump." + std::to_string(f.positions.step) + ".txt");  // unpadded: order from the files
+    io::write_lammps_dump(out, {static_cast<long long>(f.positions.step), Vec3(-20, -20, -1), Vec3(20, 20, 20), {false, false, false}},
+                          store);
+  }
+  const std::string scene = write_json_file(fresh_folder("lammps-scene"), "scene.json", tiny_couette());
+  const auto run = read_json(*couette_ + "/manifest.json");
+  const std::string out = fresh_folder("lammps-measured");
+  const auto r = run_sfrdem({"measure", scene, "--frames", dumps, "--out", out, "--start",
+                             fmt::format("{:.17g}", run["results"]["couette"]["shear_started_at"].get<double>())});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto before = read_json(*couette_ + "/comparison.json")["comparison"], after = read_json(out + "/comparison.json")["comparison"];
+  EXPECT_NEAR(after["half_width_dem"].get<double>(), before["half_width_dem"].get<double>(), 1e-9);
+  EXPECT_NEAR(after["half_width_dem_uncertainty"].get<double>(), before["half_width_dem_uncertainty"].get<double>(), 1e-9);
+  EXPECT_EQ(read_json(out + "/comparison.json")["dem"]["pairs_used"], read_json(*couette_ + "/comparison.json")["dem"]["pairs_used"]);
 }
 
 }  // namespace
