@@ -27,7 +27,8 @@ struct MeasureArguments {
 
 void measure(const MeasureArguments& a) {
   nlohmann::json inputs = io::read_json_file(a.scene);
-  inputs["measure"]["from"] = "snapshots";  // the frames are read, not captured
+  inputs["measure"]["from"] = "snapshots";  // the frames are read from files, not captured
+  inputs["measure"]["write_snapshots"] = true;
   scenarios::LoadedScene scene = scenarios::load_scene(inputs, a.scene);
   const std::string out = a.out.empty() ? (fs::path("results") / (fs::path(a.scene).stem().string() + "-measured")).string() : a.out;
   io::prepare_results_folder(out, io::FolderMode::fresh, a.force);

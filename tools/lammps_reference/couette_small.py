@@ -1,0 +1,181 @@
+#!/usr/bin/env python3
+"""The identical-input check of docs/validation.md: Debian's LAMMPS and sfrdem shear the same settled
+packing (the half-size couette-small cell of the peer scenes: 15,000 spheres between r = 17.5 d and
+32.5 d on a frictionless floor; Hooke with history 2e5 NULL 50 NULL 0.5 1, dt 1e-4 tau), with the band
+r < 20 d turning at omega = 0.01/tau and r > 30 d frozen, and both runs are measured by the same code:
+sfrdem measures its own frames in situ, and LAMMPS's dumps with `sfrdem measure`. The script prints and
+writes the half-widths and the profiles bin by bin, each with its blocked-jackknife error.
+
+    python3 tools/lammps_reference/couette_small.py --packing PATH/couette_settled.dump.gz \\
+        [--sfrdem build/sfrdem] [--out results/lammps-couette-small] [--ranks 2] [--threads 2] [--duration 150]
+
+The packing is a LAMMPS text dump (ITEM: ATOMS id type x y z vx vy vz radius); the project ships none
+(the peers' copy lives outside it). Needs `lmp` and `mpirun` (Debian packages lammps, openmpi-bin)."""
+import argparse
+import gzip
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+OMEGA = 0.01
+R_BAND, R_FROZEN, R_LO, R_HI = 20.0, 30.0, 17.5, 32.5
+DT = 1e-4
+
+
+def read_dump(path):
+    opener = gzip.open if path.endswith(".gz") else open
+    with opener(path, "rt") as f:
+        lines = f.read().split("\n")
+    i = lines.index("ITEM: NUMBER OF ATOMS")
+    n = int(lines[i + 1])
+    k = next(j for j, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols = lines[k].split()[2:]
+    atoms = [dict(zip(cols, map(float, lines[k + 1 + a].split()))) for a in range(n)]
+    return atoms
+
+
+def write_data(path, atoms):
+    top = max(a["z"] for a in atoms) + 5.0
+    with open(path, "w") as f:
+        f.write("couette-small settled packing\n\n%d atoms\n1 atom types\n\n" % len(atoms))
+        f.write("-34 34 xlo xhi\n-34 34 ylo yhi\n-1 %.6f zlo zhi\n\nAtoms # sphere\n\n" % top)
+        for a in atoms:
+            f.write("%d 1 %.17g %.17g %.17g %.17g %.17g\n" % (a["id"], 2 * a["radius"], 6 / math.pi, a["x"], a["y"], a["z"]))
+        f.write("\nVelocities\n\n")
+        for a in atoms:
+            f.write("%d %.17g %.17g %.17g 0 0 0\n" % (a["id"], a.get("vx", 0), a.get("vy", 0), a.get("vz", 0)))
+
+
+LAMMPS_INPUT = """units lj
+atom_style sphere
+boundary f f f
+newton off
+comm_modify vel yes
+read_data couette.data
+pair_style gran/hooke/history 200000 NULL 50 NULL 0.5 1
+pair_coeff * *
+timestep {dt}
+neighbor 0.1 bin
+neigh_modify delay 0
+region band cylinder z 0 0 {r_band} -10 100 units box
+region frozen cylinder z 0 0 {r_frozen} -10 100 side out units box
+group band region band
+group frozen region frozen
+group mobile subtract all band frozen
+neigh_modify exclude group frozen frozen exclude group band band exclude group band frozen
+velocity frozen set 0 0 0
+fix gravity all gravity 1.0 vector 0 0 -1
+fix floor mobile wall/gran hooke/history 200000 NULL 50 NULL 0.0 1 zplane 0.0 NULL
+fix integrate mobile nve/sphere
+fix freeze frozen freeze
+fix turn band move rotate 0 0 0 0 0 1 {period} units box
+dump frames all custom {every} frames/dump.*.txt id x y z
+thermo 10000
+run {steps}
+"""
+
+
+def sfrdem_scene(packing, duration, window):
+    return {
+        "scenario": "couette",
+        "geometry": {"container_radius": R_HI, "inner_radius": R_BAND, "outer_radius": R_FROZEN,
+                     "band_thickness": R_BAND - R_LO, "frozen_thickness": R_HI - R_FROZEN, "wedge_angle": 360,
+                     "floor_friction": 0},
+        "contact": {"law": "hooke", "kn": 2e5, "gamma_n": 50, "gamma_t": 25, "mu": 0.5},
+        "time": {"dt": DT},
+        "neighbor": {"skin": 0.1},
+        "packing": {"method": "file", "file": packing},
+        "shear": {"angular_velocity": OMEGA, "duration": duration},
+        "measure": {"window_start": window[0], "window_end": window[1], "snapshot_every": 2, "slice_lo": 1,
+                    "slice_hi": 4.7, "height_slices": [1, 2, 3, 4], "bin_width": 0.5, "fit_lo": 22, "fit_hi": 29.5,
+                    "write_snapshots": False},
+    }
+
+
+def profile(folder):
+    rows = {}
+    with open(os.path.join(folder, "comparison_profiles.csv")) as f:
+        head = f.readline().strip().split(",")
+        for line in f:
+            c = dict(zip(head, map(float, line.strip().split(","))))
+            rows[c["r"]] = (c["dem_v"], c["dem_v_uncertainty"], c["dem_samples"])
+    return rows
+
+
+def run(cmd, cwd=None, log=None):
+    t = time.time()
+    with open(log, "w") if log else open(os.devnull, "w") as out:
+        subprocess.run(cmd, cwd=cwd, check=True, stdout=out, stderr=subprocess.STDOUT)
+    return time.time() - t
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--packing", required=True, help="the settled couette-small packing, a LAMMPS text dump")
+    ap.add_argument("--sfrdem", default="build/sfrdem")
+    ap.add_argument("--lmp", default="lmp")
+    ap.add_argument("--out", default="results/lammps-couette-small")
+    ap.add_argument("--ranks", type=int, default=2)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--duration", type=float, default=150.0, help="shear time, tau (the window is its last two thirds)")
+    a = ap.parse_args()
+    out = os.path.abspath(a.out)
+    sfrdem = os.path.abspath(a.sfrdem)
+    os.makedirs(os.path.join(out, "lammps", "frames"), exist_ok=True)
+    window = (a.duration / 3.0, a.duration)
+    atoms = read_dump(a.packing)
+    write_data(os.path.join(out, "lammps", "couette.data"), atoms)
+    # The packing as sfrdem reads it: a LAMMPS dump with the columns it needs (plain text).
+    with open(os.path.join(out, "packing.dump"), "w") as f:
+        f.write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%d\nITEM: BOX BOUNDS ff ff ff\n-34 34\n-34 34\n-1 40\n" % len(atoms))
+        f.write("ITEM: ATOMS id type x y z vx vy vz radius\n")
+        for t in atoms:
+            f.write("%d 1 %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n" % (t["id"], t["x"], t["y"], t["z"], t.get("vx", 0),
+                                                                       t.get("vy", 0), t.get("vz", 0), t["radius"]))
+    scene = sfrdem_scene(os.path.join(out, "packing.dump"), a.duration, window)
+    scene_file = os.path.join(out, "scene.json")
+    with open(scene_file, "w") as f:
+        json.dump(scene, f, indent=2)
+    with open(os.path.join(out, "lammps", "in.couette"), "w") as f:
+        f.write(LAMMPS_INPUT.format(dt=DT, r_band=R_BAND, r_frozen=R_FROZEN, period=2 * math.pi / OMEGA,
+                                    every=int(round(2.0 / DT)), steps=int(round(a.duration / DT))))
+    lmp = ["mpirun", "--allow-run-as-root", "-np", str(a.ranks), a.lmp] if a.ranks > 1 else [a.lmp]
+    t_lammps = run(lmp + ["-in", "in.couette", "-log", "log.lammps"], cwd=os.path.join(out, "lammps"),
+                   log=os.path.join(out, "lammps", "stdout.txt"))
+    t_sfrdem = run([sfrdem, "run", scene_file, "--out", os.path.join(out, "sfrdem"), "--force", "--threads", str(a.threads)],
+                   log=os.path.join(out, "sfrdem.log"))
+    run([sfrdem, "measure", scene_file, "--frames", os.path.join(out, "lammps", "frames"), "--start", "0",
+         "--out", os.path.join(out, "lammps-measured"), "--force"], log=os.path.join(out, "measure.log"))
+    # sfrdem's clock starts its shear after the settle check of the file packing (a few steps at most).
+    runs = {"sfrdem": os.path.join(out, "sfrdem"), "lammps": os.path.join(out, "lammps-measured")}
+    b = {k: json.load(open(os.path.join(d, "comparison.json")))["comparison"] for k, d in runs.items()}
+    p = {k: profile(d) for k, d in runs.items()}
+    result = {"window": window, "wall_seconds": {"lammps": t_lammps, "sfrdem": t_sfrdem}, "half_width": {}, "bins": []}
+    for k in runs:
+        result["half_width"][k] = {"value": b[k]["half_width_dem"], "uncertainty": b[k]["half_width_dem_uncertainty"],
+                                   "plateau": b[k].get("half_width_dem_uncertainty_plateau")}
+    within = 0
+    for r in sorted(p["sfrdem"]):
+        (vs, es, ns), (vl, el, nl) = p["sfrdem"][r], p["lammps"][r]
+        z = (vs - vl) / math.hypot(es, el) if es > 0 and el > 0 else float("nan")
+        within += abs(z) < 2
+        result["bins"].append({"r": r, "sfrdem": vs, "sfrdem_uncertainty": es, "lammps": vl, "lammps_uncertainty": el, "z": z})
+    result["bins_within_2_sigma"] = within
+    with open(os.path.join(out, "lammps_couette_small.json"), "w") as f:
+        json.dump(result, f, indent=2)
+    hs, hl = result["half_width"]["sfrdem"], result["half_width"]["lammps"]
+    num = lambda x: float("nan") if x is None else x
+    print("couette-small, shear %g tau, window %g..%g tau, fit 22..29.5 d" % (a.duration, *window))
+    print("  b sfrdem %.3f +- %.3f d   LAMMPS %.3f +- %.3f d   difference %.1f combined sigma"
+          % (num(hs["value"]), num(hs["uncertainty"]), num(hl["value"]), num(hl["uncertainty"]),
+             (num(hs["value"]) - num(hl["value"])) / math.hypot(num(hs["uncertainty"]), num(hl["uncertainty"]))))
+    print("  v/v_w bin by bin: %d of %d bins within 2 combined sigma" % (within, len(result["bins"])))
+    print("  wall time: LAMMPS %.0f s on %d ranks, sfrdem %.0f s on %d threads" % (t_lammps, a.ranks, t_sfrdem, a.threads))
+    print("  all numbers: %s" % os.path.join(out, "lammps_couette_small.json"))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
