@@ -1,7 +1,6 @@
 #include "measure/blocked_jackknife.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace sfrdem::measure {
@@ -75,19 +74,6 @@ BlockedError blocked_mean(const std::vector<double>& series, int min_groups) {
   return blocked_jackknife(
       n, [&](int first, int last) { return (prefix[n] - (prefix[last] - prefix[first])) / (n - (last - first)); },
       min_groups);
-}
-
-std::string describe(const BlockedError& e) {
-  char text[160];
-  if (!std::isfinite(e.standard_error))
-    std::snprintf(text, sizeof text, "%.4g (no error: too few blocks could be measured)", e.value);
-  else if (e.plateau)
-    std::snprintf(text, sizeof text, "%.4g +- %.2g (plateau at %d groups of %d blocks)", e.value, e.standard_error,
-                  e.groups, e.group_length);
-  else
-    std::snprintf(text, sizeof text, "%.4g +- %.2g (no plateau by %d groups of %d blocks: a lower bound)", e.value,
-                  e.standard_error, e.groups, e.group_length);
-  return text;
 }
 
 }  // namespace sfrdem::measure

@@ -14,7 +14,6 @@
 // function of the data (a half-width fitted to the pooled profile, a ratio of sums), not only a mean,
 // and no fit is ever made to the few samples of one block.
 #include <functional>
-#include <string>
 #include <vector>
 
 namespace sfrdem::measure {
@@ -51,8 +50,5 @@ BlockedError blocked_jackknife(int fine_blocks, const ValueWithout& value_withou
 
 // The same for the plain mean of a series of samples (one per fine block).
 BlockedError blocked_mean(const std::vector<double>& series, int min_groups = kMinJackknifeGroups);
-
-// One line for logs and reports: "0.0123 (plateau at 16 blocks of 4)" or "... (no plateau: a lower bound)".
-std::string describe(const BlockedError& e);
 
 }  // namespace sfrdem::measure

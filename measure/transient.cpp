@@ -17,16 +17,12 @@ TransientCut detect_transient(const std::vector<double>& series) {
     int k = 0;
     for (int i = d; i < n; ++i)
       if (std::isfinite(series[i])) sum += series[i], ++k;
-    if (k < 2) {
-      cut.statistic.push_back(NAN);
-      continue;
-    }
+    if (k < 2) continue;
     const double mean = sum / k;
     double squares = 0.0;
     for (int i = d; i < n; ++i)
       if (std::isfinite(series[i])) squares += (series[i] - mean) * (series[i] - mean);
     const double statistic = squares / (static_cast<double>(k) * k);
-    cut.statistic.push_back(statistic);
     if (statistic < best) {
       best = statistic;
       cut.first_kept = d;

@@ -19,7 +19,6 @@ struct TransientCut {
   double trend = 0.0;            // least-squares slope of the kept blocks, per block
   double trend_error = 0.0;
   bool settled = false;          // |trend| within 2 trend errors over the kept blocks
-  std::vector<double> statistic;  // the MSER statistic for each d tried (NaN where undefined)
 };
 
 // Non-finite entries (a block where the quantity could not be measured) are skipped but keep their

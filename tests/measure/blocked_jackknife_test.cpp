@@ -113,7 +113,6 @@ TEST(BlockedJackknife, AQuantityThatCannotBeMeasuredHasNoError) {
   const BlockedError e = blocked_jackknife(32, [](int, int) { return NAN; });
   EXPECT_TRUE(std::isnan(e.standard_error));
   EXPECT_FALSE(e.plateau);
-  EXPECT_NE(describe(e).find("no error"), std::string::npos);
 }
 
 TEST(BlockedJackknife, RefusesTooFewBlocks) {
