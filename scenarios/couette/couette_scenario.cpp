@@ -345,7 +345,7 @@ nlohmann::json CouetteScenario::write_history(const std::string& dir) const {
   const int count = history_->blocks() / per_block;
   io::CsvTable table({"t_lo", "t_hi", "half_width", "half_width_uncertainty", "half_width_angular",
                       "half_width_angular_uncertainty", "near_wall_velocity", "near_wall_velocity_uncertainty", "pairs"});
-  std::vector<double> b_series;
+  std::vector<double> b_series, v_series;
   for (int k = 0; k < count; ++k) {
     const BlockRange over{k * per_block, (k + 1) * per_block};
     const auto within = [&](int first, int last) {
@@ -360,22 +360,30 @@ nlohmann::json CouetteScenario::write_history(const std::string& dir) const {
     table.add_row({k * history_block_, (k + 1) * history_block_, b.value, b.standard_error, ba.value, ba.standard_error,
                    v.value, v.standard_error, static_cast<double>(pairs)});
     b_series.push_back(b.value);
+    v_series.push_back(v.value);
   }
   table.write((fs::path(dir) / "half_width_history.csv").string());
-  nlohmann::json out = {{"block", history_block_}, {"blocks", count}};
-  try {
-    const measure::TransientCut cut = measure::detect_transient(b_series);
-    out["settled_after"] = cut.first_kept * history_block_;
-    out["settled_mean"] = cut.mean;
-    out["settled_mean_uncertainty"] = cut.standard_error;
-    out["trend_per_block"] = cut.trend;
-    out["trend_per_block_uncertainty"] = cut.trend_error;
-    out["settled"] = cut.settled;
-    out["window_starts_after_transient"] = window_lo_ + 1e-9 >= cut.first_kept * history_block_;
-  } catch (const std::invalid_argument& e) {
-    out["settled_after"] = nullptr;
-    out["note"] = e.what();
-  }
+  const auto transient_of = [&](const std::vector<double>& series) {
+    nlohmann::json t;
+    try {
+      const measure::TransientCut cut = measure::detect_transient(series);
+      t = {{"settled_after", cut.first_kept * history_block_},
+           {"settled_mean", cut.mean},
+           {"settled_mean_uncertainty", cut.standard_error},
+           {"trend_per_block", cut.trend},
+           {"trend_per_block_uncertainty", cut.trend_error},
+           {"settled", cut.settled},
+           {"window_starts_after_transient", window_lo_ + 1e-9 >= cut.first_kept * history_block_}};
+    } catch (const std::invalid_argument& e) {
+      t = {{"settled_after", nullptr}, {"note", e.what()}};
+    }
+    return t;
+  };
+  // b's transient at the top; the near-wall velocity's (the slow migration away from the band) beside it.
+  nlohmann::json out = transient_of(b_series);
+  out["block"] = history_block_;
+  out["blocks"] = count;
+  out["near_wall_velocity"] = transient_of(v_series);
   return out;
 }
 
@@ -430,6 +438,11 @@ void CouetteScenario::write_results(const std::string& dir, nlohmann::json& resu
     spdlog::info("couette: b(t) in {:.0f} tau blocks settles after {:.0f} tau of shear (MSER){}; the window starts at {:.0f} tau",
                  history_block_, transient["settled_after"].get<double>(),
                  transient["settled"].get<bool>() ? "" : ", and still drifts after it", window_lo_);
+  if (!transient["near_wall_velocity"].value("settled", true))
+    spdlog::warn("couette: the near-wall velocity still drifts at the end of the shear ({:+.4f} +- {:.4f} per {:.0f} tau): "
+                 "the slow shift the thesis ascribes to migration away from the rotating wall may not have saturated",
+                 transient["near_wall_velocity"]["trend_per_block"].get<double>(),
+                 transient["near_wall_velocity"]["trend_per_block_uncertainty"].get<double>(), history_block_);
 }
 
 const ScenarioRegistration registration{{
