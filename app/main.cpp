@@ -1,5 +1,6 @@
 // sfrdem: the command-line program. Sub-commands register themselves (app/command.hpp).
 #include "app/command.hpp"
+#include "engine/cpu_path.hpp"
 #include "engine/health_check.hpp"
 #include "io/config_error.hpp"
 #include "scenarios/run/interrupt.hpp"
@@ -19,7 +20,13 @@ std::vector<Command>& registered_commands() {
 
 int main(int argc, char** argv) {
   CLI::App program{"sfrdem: discrete-element simulation of dense granular flow, and Stochastic Flow Rule predictions"};
-  program.set_version_flag("--version", std::string("sfrdem ") + SFRDEM_VERSION + " (" + SFRDEM_GIT_REVISION + ")");
+  // The version names the CPU path a run takes here by default (parallel.cpu_path "auto").
+  std::string paths;
+  for (const sfrdem::CpuPath p : sfrdem::available_cpu_paths())
+    paths += std::string(paths.empty() ? "" : ", ") + sfrdem::cpu_path_name(p);
+  const char* path = sfrdem::cpu_path_name(sfrdem::resolve_cpu_path(sfrdem::CpuPath::automatic));
+  program.set_version_flag("--version", std::string("sfrdem ") + SFRDEM_VERSION + " (" + SFRDEM_GIT_REVISION +
+                                            ")\ncpu path: " + path + " (this build and CPU have " + paths + ")");
   program.require_subcommand(1);
   spdlog::set_pattern("[%H:%M:%S] %v");
   for (const auto& command : sfrdem::app::registered_commands()) command.add_to(program);

@@ -15,6 +15,10 @@ Cases
 Timings are each engine's own loop time: LAMMPS's "Loop time" and sfrdem's time inside step()
 (manifest results.wall_seconds); neither includes reading the input.
 
+--cpu-paths baseline,avx2,avx512 runs sfrdem once per CPU path of its hot loops (parallel.cpu_path;
+default: auto, the widest the CPU has) in the same alternation, and checks that every path ends with
+the bits of the first (final kinetic energy and contact count).
+
 Only the Python standard library is used. Example:
   bench/side_by_side.py --sfrdem build-bench/sfrdem --repeats 5
 """
@@ -140,8 +144,9 @@ def prepare_silo3x(peers, work, tiles=3):
     return data, TEMPLATES / "in.silo3x", scene
 
 
-def write_scene(scene, steps, path):
+def write_scene(scene, steps, path, cpu_path):
     scene = dict(scene)
+    scene["parallel"] = {"cpu_path": cpu_path}
     scene["time"] = {"dt": DT}
     scene["neighbor"] = {"skin": SKIN}
     scene["run"] = {"steps": steps}
@@ -240,27 +245,39 @@ def run_sfrdem(args, scene_file, threads, work, tag):
         "integrate_seconds": r["integrate_seconds"],
         "force_seconds": r["force_seconds"],
         "neighbor_rebuilds": r["neighbor_rebuilds"],
+        "cpu_path": json.loads(manifest.read_text()).get("cpu_path", "?"),
     }
 
 
-CONFIGS = (("lammps", 1), ("sfrdem", 1), ("lammps", 2), ("sfrdem", 2))
-LABELS = {("lammps", 1): "LAMMPS 1 rank", ("lammps", 2): "LAMMPS 2 ranks",
-          ("sfrdem", 1): "sfrdem 1 thread", ("sfrdem", 2): "sfrdem 2 threads"}
+def run_configs(cpu_paths, sfrdem_only):
+    """(engine, ranks or threads, CPU path) in the order each repeat runs them."""
+    configs = []
+    for n in (1, 2):
+        if not sfrdem_only:
+            configs.append(("lammps", n, None))
+        configs += [("sfrdem", n, p) for p in cpu_paths]
+    return configs
 
 
-def summarise(case, steps, runs, tolerance):
+def label(config, cpu_paths):
+    engine, n, path = config
+    if engine == "lammps":
+        return f"LAMMPS {n} rank{'s' if n > 1 else ''}"
+    text = f"sfrdem {n} thread{'s' if n > 1 else ''}"
+    return text if len(cpu_paths) == 1 else f"{text} {path}"
+
+
+def summarise(case, steps, runs, tolerance, cpu_paths):
     """Prints one case's table; returns its summary."""
     med = lambda key, values: statistics.median(v[key] for v in values)
     print(f"\n== {case}: {runs[next(iter(runs))][0]['particles']} particles, {steps} steps, "
           f"{len(next(iter(runs.values())))} repeats (M particle-steps/s) ==")
-    print(f"{'':18s} {'median':>8s} {'min':>8s} {'max':>8s}  {'bytes/particle':>14s}  {'contacts/particle':>17s}"
+    print(f"{'':25s} {'median':>8s} {'min':>8s} {'max':>8s}  {'bytes/particle':>14s}  {'contacts/particle':>17s}"
           f"  {'final KE':>16s}  {'others':>6s}")
     summary = {"steps": steps, "configs": {}}
     # others: the most cores that other processes kept busy during any of that row's runs (a shared
     # machine: a row above ~0.2 was measured with less than the whole machine).
-    for config in CONFIGS:
-        if config not in runs:
-            continue
+    for config in runs:
         values = runs[config]
         rates = [v["particle_steps_per_second"] / 1e6 for v in values]
         row = {
@@ -278,33 +295,47 @@ def summarise(case, steps, runs, tolerance):
         others = [v["others_cores"] for v in values if "others_cores" in v]
         if others:
             row["others_cores_max"] = max(others)
-        summary["configs"][LABELS[config]] = row
+        if config[0] == "sfrdem":
+            row["cpu_path"] = values[-1]["cpu_path"]
+        summary["configs"][label(config, cpu_paths)] = row
         bytes_note = "" if config[0] == "sfrdem" else " (est.)"
-        print(f"{LABELS[config]:18s} {statistics.median(rates):8.2f} {min(rates):8.2f} {max(rates):8.2f}  "
+        print(f"{label(config, cpu_paths):25s} {statistics.median(rates):8.2f} {min(rates):8.2f} {max(rates):8.2f}  "
               f"{row['bytes_per_particle']:8.0f}{bytes_note:6s}  {row['contacts_per_particle']:17.4f}"
               f"  {row['final_kinetic_energy']:16.10g}  {max(others) if others else float('nan'):6.2f}")
     c = summary["configs"]
     lammps = [c[k]["median_particle_steps_per_second"] for k in ("LAMMPS 1 rank", "LAMMPS 2 ranks") if k in c]
-    if lammps and "sfrdem 2 threads" in c:
-        ratio = c["sfrdem 2 threads"]["median_particle_steps_per_second"] / max(lammps)
-        summary["ratio_sfrdem2_over_best_lammps"] = ratio
-        print(f"ratio sfrdem (2 threads) / best LAMMPS (1 or 2 ranks): {ratio:.2f}")
-    if "LAMMPS 1 rank" in c and "sfrdem 1 thread" in c:
-        serial = c["sfrdem 1 thread"]["median_particle_steps_per_second"] / c["LAMMPS 1 rank"]["median_particle_steps_per_second"]
-        summary["ratio_sfrdem1_over_lammps1"] = serial
-        print(f"ratio sfrdem (1 thread) / LAMMPS (1 rank): {serial:.2f}")
-    for key in ("sfrdem 1 thread", "sfrdem 2 threads"):
-        if key in c:
-            p = c[key]["phase_seconds"]
-            # The box scene steps with run(), which does the first half of each step but the first of
-            # a call inside the force pass before it, and counts it there.
-            print(f"{key} (medians): {p['step']:.3f} s stepping: first half (outside the force pass) "
-                  f"{p['integrate']:.3f} s, force pass {p['force']:.3f} s, rebuilds {p['rebuild']:.3f} s "
-                  f"({c[key]['neighbor_rebuilds']} builds, the set-up one included)")
+    for path in cpu_paths:
+        one, two = (label(("sfrdem", n, path), cpu_paths) for n in (1, 2))
+        if lammps and two in c:
+            ratio = c[two]["median_particle_steps_per_second"] / max(lammps)
+            summary.setdefault("ratio_sfrdem2_over_best_lammps", {})[path] = ratio
+            print(f"ratio {two} / best LAMMPS (1 or 2 ranks): {ratio:.2f}")
+        if "LAMMPS 1 rank" in c and one in c:
+            serial = c[one]["median_particle_steps_per_second"] / c["LAMMPS 1 rank"]["median_particle_steps_per_second"]
+            summary.setdefault("ratio_sfrdem1_over_lammps1", {})[path] = serial
+            print(f"ratio {one} / LAMMPS (1 rank): {serial:.2f}")
+        for key in (one, two):
+            if key in c:
+                p = c[key]["phase_seconds"]
+                # The box scene steps with run(), which does the first half of each step but the first of
+                # a call inside the force pass before it, and counts it there.
+                print(f"{key} (medians): {p['step']:.3f} s stepping: first half (outside the force pass) "
+                      f"{p['integrate']:.3f} s, force pass {p['force']:.3f} s, rebuilds {p['rebuild']:.3f} s "
+                      f"({c[key]['neighbor_rebuilds']} builds, the set-up one included)")
+    # Every CPU path must end with the first path's bits.
+    first = label(("sfrdem", 1, cpu_paths[0]), cpu_paths)
+    for path in cpu_paths[1:]:
+        for n in (1, 2):
+            key = label(("sfrdem", n, path), cpu_paths)
+            if first in c and key in c:
+                same = (c[key]["final_kinetic_energy"] == c[first]["final_kinetic_energy"] and
+                        c[key]["contacts_per_particle"] == c[first]["contacts_per_particle"])
+                summary.setdefault("same_bits_as_" + cpu_paths[0], {})[key] = same
+                print(f"{key}: {'the same final kinetic energy and contacts as' if same else 'DIFFERS from'} {first}")
     # Same physics? Both print the final kinetic energy (translation + rotation) and 2 x touching pairs.
-    if "LAMMPS 1 rank" in c and "sfrdem 1 thread" in c:
-        ke_l, ke_s = c["LAMMPS 1 rank"]["final_kinetic_energy"], c["sfrdem 1 thread"]["final_kinetic_energy"]
-        cn_l, cn_s = c["LAMMPS 1 rank"]["contacts_per_particle"], c["sfrdem 1 thread"]["contacts_per_particle"]
+    if "LAMMPS 1 rank" in c and first in c:
+        ke_l, ke_s = c["LAMMPS 1 rank"]["final_kinetic_energy"], c[first]["final_kinetic_energy"]
+        cn_l, cn_s = c["LAMMPS 1 rank"]["contacts_per_particle"], c[first]["contacts_per_particle"]
         rel_ke = abs(ke_s - ke_l) / max(abs(ke_l), 1e-300)
         rel_cn = abs(cn_s - cn_l) / max(abs(cn_l), 1e-300)
         same = rel_ke < tolerance and rel_cn < tolerance
@@ -329,6 +360,8 @@ def main():
     parser.add_argument("--newton", default="off", choices=("on", "off"),
                         help="LAMMPS newton setting (default off, as LAMMPS's own in.chute)")
     parser.add_argument("--sfrdem-only", action="store_true", help="run sfrdem only (throughput without LAMMPS)")
+    parser.add_argument("--cpu-paths", default="auto",
+                        help="comma-separated CPU paths of sfrdem's hot loops, each run in turn (default auto)")
     parser.add_argument("--work", type=Path, default=REPO / "results" / "side_by_side",
                         help="folder for inputs, logs and summary.json (default results/side_by_side, git-ignored)")
     parser.add_argument("--tolerance", type=float, default=0.01,
@@ -358,7 +391,8 @@ def main():
             raise SystemExit(f"side_by_side: unknown case '{c}' (choose from {', '.join(CASES)})")
     args.work = args.work.resolve()
     args.work.mkdir(parents=True, exist_ok=True)
-    configs = [c for c in CONFIGS if not (args.sfrdem_only and c[0] == "lammps")]
+    cpu_paths = [p.strip() for p in args.cpu_paths.split(",") if p.strip()]
+    configs = run_configs(cpu_paths, args.sfrdem_only)
 
     summary = {"sfrdem": str(args.sfrdem), "peers": str(peers), "newton": args.newton,
                "started": time.strftime("%Y-%m-%d %H:%M:%S"), "cases": {}}
@@ -366,29 +400,31 @@ def main():
         work = args.work / case
         work.mkdir(parents=True, exist_ok=True)
         data, template, scene = prepare_chute(peers, work) if case == "chute" else prepare_silo3x(peers, work)
-        scene_file = work / f"{case}.json"
-        write_scene(scene, args.steps, scene_file)
+        scene_files = {p: work / f"{case}.{p}.json" for p in cpu_paths}
+        for p, f in scene_files.items():
+            write_scene(scene, args.steps, f, p)
         runs = {c: [] for c in configs}
         for k in range(args.repeats):
-            for engine, n in configs:
-                tag = f"{engine}{n}"
+            for config in configs:
+                engine, n, path = config
+                tag = f"{engine}{n}" + (f".{path}" if path else "")
                 for attempt in range(args.retries + 1):
                     if args.wait_idle > 0:
                         wait_until_idle(args.wait_idle)
                     if engine == "lammps":
                         r = measured(lambda: run_lammps(args, data, template, n, args.steps, work, tag))
                     else:
-                        r = measured(lambda: run_sfrdem(args, scene_file, n, work, tag))
+                        r = measured(lambda: run_sfrdem(args, scene_files[path], n, work, tag))
                     if r.get("others_cores", 0.0) <= args.max_others or attempt == args.retries:
                         break
-                    log(f"{case} repeat {k + 1}/{args.repeats}: {LABELS[(engine, n)]:16s} discarded: other processes "
+                    log(f"{case} repeat {k + 1}/{args.repeats}: {label(config, cpu_paths):16s} discarded: other processes "
                         f"kept {r['others_cores']:.2f} cores busy; waiting for idle CPUs and running it again")
                     wait_until_idle(max(args.wait_idle, 120))
-                runs[(engine, n)].append(r)
+                runs[config].append(r)
                 others = f", other processes busy {r['others_cores']:.2f} cores" if "others_cores" in r else ""
-                log(f"{case} repeat {k + 1}/{args.repeats}: {LABELS[(engine, n)]:16s} "
+                log(f"{case} repeat {k + 1}/{args.repeats}: {label(config, cpu_paths):16s} "
                     f"{r['particle_steps_per_second'] / 1e6:7.2f} M particle-steps/s ({r['seconds']:.2f} s{others})")
-        summary["cases"][case] = summarise(case, args.steps, runs, args.tolerance)
+        summary["cases"][case] = summarise(case, args.steps, runs, args.tolerance, cpu_paths)
     summary["finished"] = time.strftime("%Y-%m-%d %H:%M:%S")
     (args.work / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
     print(f"\nsummary: {args.work / 'summary.json'}")

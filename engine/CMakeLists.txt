@@ -6,5 +6,9 @@ target_link_libraries(sfrdem_engine PUBLIC Eigen3::Eigen TBB::tbb OpenMP::OpenMP
                                     PRIVATE sfrdem_options)
 # -fno-math-errno and -fno-trapping-math let the branch-free contact loop vectorise (nothing reads errno
 # or floating-point exception flags); neither changes a result. No -ffast-math: results must match
-# LAMMPS and stay reproducible.
-target_compile_options(sfrdem_engine PRIVATE -O3 -fno-math-errno -fno-trapping-math)
+# LAMMPS and stay reproducible. -ffp-contract=off: no fused multiply-add, so that the AVX2 and AVX-512
+# paths (cpu_path.hpp) give the bits of the baseline one.
+target_compile_options(sfrdem_engine PRIVATE -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off)
+if(SFRDEM_NATIVE)
+  target_compile_definitions(sfrdem_engine PRIVATE SFRDEM_NATIVE_BUILD)  # one path: the build machine's
+endif()

@@ -1,5 +1,6 @@
 #include "engine/simulation.hpp"
 
+#include "engine/cpu_path_dispatch.hpp"
 #include "engine/motion_kernels.hpp"
 #include "engine/pair_batch.hpp"
 
@@ -9,7 +10,7 @@
 #include <stdexcept>
 #include <time.h>
 
-#if defined(__AVX512F__)
+#if defined(__x86_64__)
 #include <immintrin.h>
 #endif
 
@@ -43,15 +44,36 @@ __attribute__((optimize("no-tree-vectorize"))) void chunk_gaps(const std::uint32
 // Which entries of a chunk the pair pass visits: those touching (gap < 0) and those seen through an
 // image (whose gap the gap pass did not compute); `visit` gets their indices in order. `ended` gets
 // the direct pairs that no longer touch but did (rare; their histories are cleared). Which pairs
-// touch is unpredictable (half of them in a dense packing), so the selection has no branches; with
-// AVX-512 it takes 8 entries at a time (a compress), else one (the same selection).
+// touch is unpredictable (half of them in a dense packing), so the selection has no branches; the
+// AVX-512 form below takes 8 entries at a time (a compress), this one takes one (the same selection).
 constexpr std::uint32_t kSelectWidth = 8;
+
+std::uint32_t select_visits_from(std::uint32_t k, std::uint32_t visits, const double* __restrict gap,
+                                 const std::uint32_t* __restrict partner, const std::uint8_t* __restrict touching,
+                                 std::uint32_t n, std::uint32_t* __restrict visit, std::uint32_t* __restrict ended,
+                                 std::uint32_t& endings) {
+  for (; k < n; ++k) {
+    const bool through_image = partner[k] > NeighborList::kIndexMask;
+    visit[visits] = k;
+    visits += (gap[k] < 0.0) | through_image;
+    ended[endings] = k;
+    endings += (gap[k] >= 0.0) & !through_image & (touching[k] != 0);
+  }
+  return visits;
+}
 
 std::uint32_t select_visits(const double* __restrict gap, const std::uint32_t* __restrict partner,
                             const std::uint8_t* __restrict touching, std::uint32_t n, std::uint32_t* __restrict visit,
                             std::uint32_t* __restrict ended, std::uint32_t& endings) {
+  return select_visits_from(0, 0, gap, partner, touching, n, visit, ended, endings);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+constexpr bool kHaveCompressSelection = true;
+[[gnu::target("avx512f,avx512vl,avx512bw")]] std::uint32_t select_visits_compress(
+    const double* __restrict gap, const std::uint32_t* __restrict partner, const std::uint8_t* __restrict touching,
+    std::uint32_t n, std::uint32_t* __restrict visit, std::uint32_t* __restrict ended, std::uint32_t& endings) {
   std::uint32_t visits = 0, k = 0;
-#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
   const __m512d zero = _mm512_setzero_pd();
   const __m256i index_mask = _mm256_set1_epi32(static_cast<int>(NeighborList::kIndexMask));
   const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -68,15 +90,26 @@ std::uint32_t select_visits(const double* __restrict gap, const std::uint32_t* _
          end &= end - 1)
       ended[endings++] = k + static_cast<std::uint32_t>(__builtin_ctz(end));
   }
+  return select_visits_from(k, visits, gap, partner, touching, n, visit, ended, endings);
+}
+#else
+constexpr bool kHaveCompressSelection = false;
+std::uint32_t select_visits_compress(const double* gap, const std::uint32_t* partner, const std::uint8_t* touching,
+                                     std::uint32_t n, std::uint32_t* visit, std::uint32_t* ended,
+                                     std::uint32_t& endings) {
+  return select_visits(gap, partner, touching, n, visit, ended, endings);
+}
 #endif
-  for (; k < n; ++k) {
-    const bool through_image = partner[k] > NeighborList::kIndexMask;
-    visit[visits] = k;
-    visits += (gap[k] < 0.0) | through_image;
-    ended[endings] = k;
-    endings += (gap[k] >= 0.0) & !through_image & (touching[k] != 0);
-  }
-  return visits;
+
+// Whether this simulation's path may use the compress selection: the AVX-512 path, or a native build
+// for a CPU that has the instructions.
+bool compress_selection_on(CpuPath path) {
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+  (void)path;
+  return kHaveCompressSelection;
+#else
+  return kHaveCompressSelection && path == CpuPath::avx512;
+#endif
 }
 
 FirstHalf first_half_of(const SimulationSettings& s) {
@@ -101,6 +134,7 @@ Simulation::Simulation(SimulationSettings settings)
       monitor_(settings_.health) {
   if (!(settings_.dt > 0.0) || !std::isfinite(settings_.dt)) throw std::invalid_argument("dt must be positive");
   if (!(settings_.neighbor.skin >= 0.0)) throw std::invalid_argument("neighbour skin must be non-negative");
+  settings_.cpu_path = resolve_cpu_path(settings_.cpu_path);
 }
 
 Simulation::~Simulation() = default;
@@ -284,7 +318,9 @@ void Simulation::advance(bool begin_next) {
 
 void Simulation::initial_integrate() {
   tallies_.assign(layout_.count, BlockTally{});
-  parallel_->for_each(layout_.count, [&](std::size_t b) { drift_block(static_cast<int>(b)); });
+  parallel_->for_each(layout_.count, [&](std::size_t b) {
+    on_cpu_path(settings_.cpu_path, [&] { drift_block(static_cast<int>(b)); });
+  });
 }
 
 void Simulation::drift_block(int b) {
@@ -340,13 +376,15 @@ void Simulation::compute_forces(bool update_history, bool integrate, bool begin_
   tallies_.assign(layout_.count, BlockTally{});
   while (batches_.size() < static_cast<std::size_t>(layout_.count)) batches_.push_back(std::make_unique<PairBatch>());
   const std::function<void(int)> pairs = [&](int b) {
-    if (update_history) compute_block_pairs<Law, true>(law, b);
-    else compute_block_pairs<Law, false>(law, b);
+    on_cpu_path(settings_.cpu_path, [&] {
+      if (update_history) compute_block_pairs<Law, true>(law, b);
+      else compute_block_pairs<Law, false>(law, b);
+    });
   };
   // A block is finished once both tasks that write its forces are done; nothing else reads its
   // particles in this pass (block_layout.hpp), so it may already begin the next step.
   const std::function<void(int)> finish = [&](int b) {
-    finish_block(law, b, update_history, integrate, begin_next);
+    on_cpu_path(settings_.cpu_path, [&] { finish_block(law, b, update_history, integrate, begin_next); });
   };
   parallel_->run_blocks(layout_, pairs, finish);
 }
@@ -376,6 +414,7 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
   const std::uint32_t* __restrict owner = list_.owner.data();
   PairBatch& batch = *batches_[b];
   batch.size = 0;
+  const bool compress = compress_selection_on(settings_.cpu_path);
 
   // Runs the contact law over the batch and scatters forces, torques and histories back.
   // The batch is in list order, so consecutive pairs mostly share their owner: its force and torque
@@ -487,7 +526,8 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
     std::uint32_t ended[kChunk];
     std::uint32_t endings = 0;
     const std::uint32_t visits =
-        select_visits(gap, partner + start, touching + start, n, visit, ended, endings);
+        compress ? select_visits_compress(gap, partner + start, touching + start, n, visit, ended, endings)
+                 : select_visits(gap, partner + start, touching + start, n, visit, ended, endings);
     for (std::uint32_t h = 0; h < endings; ++h) separated(start + ended[h]);
     for (std::uint32_t h = 0; h < visits; ++h) {
       // The velocities, spins and history of a pair a few visits ahead are requested now: they are
@@ -584,19 +624,30 @@ void Simulation::end_and_begin_step(int b, bool integrate) {
   // tallies, and with kBeginNext the first half of the next step (inside run()), while the
   // particle is in registers. Which particle is the fastest or the first non-finite one is looked up
   // only when it is reported (reduce_health).
-  double ke = 0.0, max_speed = 0.0, max_disp = 0.0;
+  double max_speed = 0.0, max_disp = 0.0;
   std::int64_t non_finite = 0, any_driven = 0;  // not bool: GCC does not vectorise a reduction over bool
-#pragma omp simd reduction(+ : ke) reduction(max : max_speed, max_disp) reduction(| : non_finite, any_driven)
-  for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
-    const ParticleTally t = end_step(arrays, i, second);
-    ke += t.kinetic_energy;
-    max_speed = std::max(max_speed, t.speed_squared);
-    non_finite |= t.non_finite;
-    if constexpr (kBeginNext) {
-      max_disp = std::max(max_disp, begin_step(arrays, i, first));
-      any_driven |= wide_group(arrays, i) == kWideDriven;
+  // The kinetic energy is summed in a fixed pattern of lanes, not by the loop's own reduction, whose
+  // partial sums would follow the vector width and so differ in their last bits between CPU paths.
+  constexpr std::uint32_t kChunk = 64, kLanes = 8;
+  double lane_energy[kLanes] = {};
+  for (std::uint32_t start = layout_.begin(b); start < layout_.end(b); start += kChunk) {
+    const std::uint32_t stop = std::min(start + kChunk, layout_.end(b));
+    alignas(64) double energy[kChunk];
+#pragma omp simd reduction(max : max_speed, max_disp) reduction(| : non_finite, any_driven)
+    for (std::uint32_t i = start; i < stop; ++i) {
+      const ParticleTally t = end_step(arrays, i, second);
+      energy[i - start] = t.kinetic_energy;
+      max_speed = std::max(max_speed, t.speed_squared);
+      non_finite |= t.non_finite;
+      if constexpr (kBeginNext) {
+        max_disp = std::max(max_disp, begin_step(arrays, i, first));
+        any_driven |= wide_group(arrays, i) == kWideDriven;
+      }
     }
+    for (std::uint32_t k = 0; k < stop - start; ++k) lane_energy[k % kLanes] += energy[k];
   }
+  double ke = 0.0;
+  for (const double e : lane_energy) ke += e;
   BlockTally& tally = tallies_[b];
   tally.kinetic_energy = ke;
   tally.max_speed_squared = max_speed;

@@ -6,6 +6,7 @@
 #include "engine/boundaries.hpp"
 #include "engine/cell_grid.hpp"
 #include "engine/contact_law.hpp"
+#include "engine/cpu_path.hpp"
 #include "engine/health_check.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/parallel.hpp"
@@ -61,6 +62,8 @@ struct SimulationSettings {
   double viscous_damping = 0.0;
   int threads = 1;
   ThreadRuntime runtime = ThreadRuntime::tbb;
+  // The instruction set of the hot loops (cpu_path.hpp); the constructor resolves `automatic`.
+  CpuPath cpu_path = CpuPath::automatic;
 };
 
 struct PairBatch;

@@ -1,6 +1,7 @@
 #include "io/engine_config.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace sfrdem::io {
 
@@ -31,6 +32,8 @@ Schema engine_schema() {
            "kinetic energy may not grow more than this within health.ke_window_steps");
   s.integer("health.ke_window_steps", 1000, Range::at_least(0), "window of the kinetic-energy runaway test (0: off)");
   s.text("parallel.runtime", "tbb", {"tbb", "openmp"}, "thread runtime of the step (results are identical)");
+  s.text("parallel.cpu_path", "auto", {"auto", "baseline", "avx2", "avx512"},
+         "instruction set of the step's hot loops; auto: the widest this CPU has (results are identical)");
   s.vector3("gravity", std::array<double, 3>{0.0, 0.0, -1.0}, "g", "gravitational acceleration");
   return s;
 }
@@ -109,6 +112,12 @@ SimulationSettings simulation_settings(const Config& config, int threads) {
   s.health.ke_growth_factor = config.number("health.ke_growth_factor");
   s.health.ke_window_steps = static_cast<int>(config.integer("health.ke_window_steps"));
   s.runtime = parse_thread_runtime(config.text("parallel.runtime"));
+  s.cpu_path = parse_cpu_path(config.text("parallel.cpu_path"));
+  try {
+    s.cpu_path = resolve_cpu_path(s.cpu_path);
+  } catch (const std::invalid_argument& e) {
+    config.error("parallel.cpu_path", e.what());
+  }
   s.gravity = config.vector3("gravity");
   s.threads = threads;
   return s;

@@ -3,6 +3,8 @@
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
 
+#include "engine/cpu_path.hpp"
+
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -54,6 +56,13 @@ Manifest::Manifest(std::string dir, const BuildInfo& build, const std::string& i
   data_["git_revision"] = build.git_revision;
   data_["input_file"] = input_file;
   data_["inputs"] = resolved;
+  // The instruction set the step's hot loops run with (engine/cpu_path.hpp): the inputs say only what
+  // was asked for, "auto" by default. One the CPU lacks is refused when the scene is built.
+  if (resolved.is_object() && resolved.contains("parallel") && resolved["parallel"].contains("cpu_path")) {
+    const std::string asked = resolved["parallel"]["cpu_path"].get<std::string>();
+    const CpuPath path = parse_cpu_path(asked);
+    data_["cpu_path"] = cpu_path_available(path) ? cpu_path_name(resolve_cpu_path(path)) : asked;
+  }
   data_["started"] = now_utc();
   data_["status"] = "running";
 }

@@ -1,5 +1,6 @@
-// Results are bit-for-bit the same for any thread count and either thread runtime, and whether a
-// run is made of single steps or of one run() call (which begins each next step in the force pass).
+// Results are bit-for-bit the same for any thread count, either thread runtime and every CPU path, and
+// whether a run is made of single steps or of one run() call (which begins each next step in the force
+// pass).
 #include "test_support.hpp"
 
 #include "engine/random.hpp"
@@ -13,8 +14,10 @@ namespace {
 
 // A dense, jittered packing settling under gravity onto a floor, periodic in x and y, with a frozen
 // bottom layer: many blocks, many contacts, histories and rebuilds.
-Simulation dense_packing(int threads, ThreadRuntime runtime, Integrator integrator = Integrator::velocity_verlet) {
-  auto settings = hertz_settings();
+Simulation dense_packing(int threads, ThreadRuntime runtime, Integrator integrator = Integrator::velocity_verlet,
+                         CpuPath path = CpuPath::automatic, bool hooke = false) {
+  auto settings = hooke ? hooke_settings() : hertz_settings();
+  settings.cpu_path = path;
   settings.integrator = integrator;
   settings.gravity = Vec3(0.3, 0.0, -1.0);
   settings.threads = threads;
@@ -63,18 +66,25 @@ TEST(Determinism, OneTwoAndFourThreadsAgreeBitForBit) {
 // of step(). The scene has everything that pass touches: frozen and driven particles (placed by the
 // clock), a moving wall (its candidates and its histories), rebuilds and re-sorting (the driven group
 // moves far enough), for both integrators and on 1 and 2 threads.
+// Everything a step's force and finishing passes touch: frozen and driven particles (placed by the
+// clock), a moving wall (its candidates and its histories), rebuilds and re-sorting (the driven group
+// moves far enough).
+Simulation moving_scene(Integrator integrator, int threads, CpuPath path = CpuPath::automatic, bool hooke = false) {
+  Simulation s = dense_packing(threads, ThreadRuntime::tbb, integrator, path, hooke);
+  for (std::size_t i = 0; i < s.particles().size(); i += 37) s.set_group(i, Group::driven);
+  s.driven_motion().velocity = Vec3(0.5, 0.0, 0.0);
+  s.driven_motion().angular_velocity = 0.2;
+  s.driven_motion().centre = Vec3(20.4, 5.0, 0.0);
+  Wall lid = plane_wall(Vec3(0.0, 0.0, 7.95), -Vec3::UnitZ(), s.settings().pair, "lid");
+  lid.motion.velocity = Vec3(0.0, 0.0, -0.5);
+  s.add_wall(lid);
+  return s;
+}
+
+// run(n) begins each next step in the finishing task of each block; it must give the bits of n calls
+// of step(), for both integrators and on 1 and 2 threads.
 TEST(Determinism, RunAgreesWithSingleStepsBitForBit) {
-  auto scene = [](Integrator integrator, int threads) {
-    Simulation s = dense_packing(threads, ThreadRuntime::tbb, integrator);
-    for (std::size_t i = 0; i < s.particles().size(); i += 37) s.set_group(i, Group::driven);
-    s.driven_motion().velocity = Vec3(0.5, 0.0, 0.0);
-    s.driven_motion().angular_velocity = 0.2;
-    s.driven_motion().centre = Vec3(20.4, 5.0, 0.0);
-    Wall lid = plane_wall(Vec3(0.0, 0.0, 7.95), -Vec3::UnitZ(), s.settings().pair, "lid");
-    lid.motion.velocity = Vec3(0.0, 0.0, -0.5);
-    s.add_wall(lid);
-    return s;
-  };
+  const auto scene = [](Integrator integrator, int threads) { return moving_scene(integrator, threads); };
   for (Integrator integrator : {Integrator::velocity_verlet, Integrator::symplectic_euler})
     for (int threads : {1, 2}) {
       Simulation stepped = scene(integrator, threads);
@@ -97,6 +107,51 @@ TEST(Determinism, RunAgreesWithSingleStepsBitForBit) {
       EXPECT_TRUE(same_bits(stepped.neighbors().shear, ran.neighbors().shear)) << label;
       EXPECT_EQ(stepped.elastic_energy(), ran.elastic_energy()) << label;
     }
+}
+
+// The hot loops are compiled once per instruction set and the CPU picks one (cpu_path.hpp); every path
+// this machine has must give the baseline's bits, kinetic energy included (a settling phase stops on
+// it), for both laws and on 2 threads.
+TEST(Determinism, EveryCpuPathGivesTheBaselineBits) {
+  const std::vector<CpuPath> paths = available_cpu_paths();
+  ASSERT_EQ(paths.front(), CpuPath::baseline);
+  std::string tried;
+  for (const CpuPath p : paths) tried += std::string(" ") + cpu_path_name(p);
+  ::testing::Test::RecordProperty("cpu_paths", tried);
+  for (const bool hooke : {false, true}) {
+    Simulation reference = moving_scene(Integrator::velocity_verlet, 2, CpuPath::baseline, hooke);
+    reference.run(600);
+    ASSERT_GT(reference.statistics().rebuilds, 3u);
+    ASSERT_GT(reference.statistics().touching_pairs, 1000u);
+    for (const CpuPath path : paths) {
+      Simulation s = moving_scene(Integrator::velocity_verlet, 2, path, hooke);
+      EXPECT_EQ(s.settings().cpu_path, path);
+      s.run(600);
+      const std::string label = std::string(cpu_path_name(path)) + (hooke ? ", Hooke" : ", Hertz");
+      const auto& a = reference.particles();
+      const auto& b = s.particles();
+      EXPECT_TRUE(same_bits(a.x, b.x)) << label;
+      EXPECT_TRUE(same_bits(a.v, b.v)) << label;
+      EXPECT_TRUE(same_bits(a.omega, b.omega)) << label;
+      EXPECT_TRUE(same_bits(a.f, b.f)) << label;
+      EXPECT_TRUE(same_bits(a.torque, b.torque)) << label;
+      EXPECT_TRUE(same_bits(reference.neighbors().shear, s.neighbors().shear)) << label;
+      EXPECT_EQ(reference.last_health().kinetic_energy, s.last_health().kinetic_energy) << label;
+      EXPECT_EQ(reference.statistics().rebuilds, s.statistics().rebuilds) << label;
+    }
+  }
+}
+
+TEST(Determinism, AutomaticPathIsTheWidestAndUnknownOnesAreRefused) {
+  EXPECT_EQ(resolve_cpu_path(CpuPath::automatic), available_cpu_paths().back());
+  EXPECT_THROW(parse_cpu_path("sse9"), std::invalid_argument);
+  for (const CpuPath p : {CpuPath::avx2, CpuPath::avx512}) {
+    SimulationSettings settings;
+    settings.cpu_path = p;
+    if (!cpu_path_available(p)) {
+      EXPECT_THROW(Simulation{settings}, std::invalid_argument);
+    }
+  }
 }
 
 }  // namespace
