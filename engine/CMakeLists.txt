@@ -9,6 +9,8 @@ target_link_libraries(sfrdem_engine PUBLIC Eigen3::Eigen TBB::tbb OpenMP::OpenMP
 # LAMMPS and stay reproducible. -ffp-contract=off: no fused multiply-add, so that the AVX2 and AVX-512
 # paths (cpu_path.hpp) give the bits of the baseline one.
 target_compile_options(sfrdem_engine PRIVATE -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off)
-if(SFRDEM_NATIVE)
-  target_compile_definitions(sfrdem_engine PRIVATE SFRDEM_NATIVE_BUILD)  # one path: the build machine's
+# One path only in a native build (the build machine's) and under the sanitizers: there the paths'
+# fully inlined copies of the step would take most of CI's compile time, and they run the same source.
+if(SFRDEM_NATIVE OR SFRDEM_SANITIZE)
+  target_compile_definitions(sfrdem_engine PRIVATE SFRDEM_SINGLE_CPU_PATH)
 endif()

@@ -4,7 +4,7 @@
 // so the build every user runs is also the fast one. Every path gives the same bits: the engine forms
 // no fused multiply-add on any path (-ffp-contract=off) and no sum's order depends on the vector width,
 // so a result does not depend on the machine that computed it. A -DSFRDEM_NATIVE=ON build compiles
-// everything for its build machine and has the baseline path only.
+// everything for its build machine and has the baseline path only; so has a sanitizer build.
 #include <string>
 #include <vector>
 

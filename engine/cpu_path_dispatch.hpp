@@ -5,7 +5,7 @@
 // its baseline code: slower, never wrong, and never an instruction the CPU lacks.
 #include "engine/cpu_path.hpp"
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(SFRDEM_NATIVE_BUILD)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(SFRDEM_SINGLE_CPU_PATH)
 #define SFRDEM_CPU_PATHS 1
 #else
 #define SFRDEM_CPU_PATHS 0
