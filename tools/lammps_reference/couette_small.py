@@ -12,41 +12,16 @@ writes the half-widths and the profiles bin by bin, each with its blocked-jackkn
 The packing is a LAMMPS text dump (ITEM: ATOMS id type x y z vx vy vz radius); the project ships none
 (the peers' copy lives outside it). Needs `lmp` and `mpirun` (Debian packages lammps, openmpi-bin)."""
 import argparse
-import gzip
 import json
 import math
 import os
-import subprocess
 import sys
-import time
+
+from identical_input import combined_z, lammps_command, number, read_dump, run, write_data, write_packing_dump
 
 OMEGA = 0.01
 R_BAND, R_FROZEN, R_LO, R_HI = 20.0, 30.0, 17.5, 32.5
 DT = 1e-4
-
-
-def read_dump(path):
-    opener = gzip.open if path.endswith(".gz") else open
-    with opener(path, "rt") as f:
-        lines = f.read().split("\n")
-    i = lines.index("ITEM: NUMBER OF ATOMS")
-    n = int(lines[i + 1])
-    k = next(j for j, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    cols = lines[k].split()[2:]
-    atoms = [dict(zip(cols, map(float, lines[k + 1 + a].split()))) for a in range(n)]
-    return atoms
-
-
-def write_data(path, atoms):
-    top = max(a["z"] for a in atoms) + 5.0
-    with open(path, "w") as f:
-        f.write("couette-small settled packing\n\n%d atoms\n1 atom types\n\n" % len(atoms))
-        f.write("-34 34 xlo xhi\n-34 34 ylo yhi\n-1 %.6f zlo zhi\n\nAtoms # sphere\n\n" % top)
-        for a in atoms:
-            f.write("%d 1 %.17g %.17g %.17g %.17g %.17g\n" % (a["id"], 2 * a["radius"], 6 / math.pi, a["x"], a["y"], a["z"]))
-        f.write("\nVelocities\n\n")
-        for a in atoms:
-            f.write("%d %.17g %.17g %.17g 0 0 0\n" % (a["id"], a.get("vx", 0), a.get("vy", 0), a.get("vz", 0)))
 
 
 LAMMPS_INPUT = """units lj
@@ -105,13 +80,6 @@ def profile(folder):
     return rows
 
 
-def run(cmd, cwd=None, log=None):
-    t = time.time()
-    with open(log, "w") if log else open(os.devnull, "w") as out:
-        subprocess.run(cmd, cwd=cwd, check=True, stdout=out, stderr=subprocess.STDOUT)
-    return time.time() - t
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--packing", required=True, help="the settled couette-small packing, a LAMMPS text dump")
@@ -127,14 +95,10 @@ def main():
     os.makedirs(os.path.join(out, "lammps", "frames"), exist_ok=True)
     window = (a.duration / 3.0, a.duration)
     atoms = read_dump(a.packing)
-    write_data(os.path.join(out, "lammps", "couette.data"), atoms)
-    # The packing as sfrdem reads it: a LAMMPS dump with the columns it needs (plain text).
-    with open(os.path.join(out, "packing.dump"), "w") as f:
-        f.write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%d\nITEM: BOX BOUNDS ff ff ff\n-34 34\n-34 34\n-1 40\n" % len(atoms))
-        f.write("ITEM: ATOMS id type x y z vx vy vz radius\n")
-        for t in atoms:
-            f.write("%d 1 %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n" % (t["id"], t["x"], t["y"], t["z"], t.get("vx", 0),
-                                                                       t.get("vy", 0), t.get("vz", 0), t["radius"]))
+    top = max(t["z"] for t in atoms) + 5.0
+    write_data(os.path.join(out, "lammps", "couette.data"), "couette-small settled packing", atoms,
+               ((-34, 34), (-34, 34), (-1, top)))
+    write_packing_dump(os.path.join(out, "packing.dump"), atoms, ((-34, 34), (-34, 34), (-1, 40)))
     scene = sfrdem_scene(os.path.join(out, "packing.dump"), a.duration, window)
     scene_file = os.path.join(out, "scene.json")
     with open(scene_file, "w") as f:
@@ -142,7 +106,7 @@ def main():
     with open(os.path.join(out, "lammps", "in.couette"), "w") as f:
         f.write(LAMMPS_INPUT.format(dt=DT, r_band=R_BAND, r_frozen=R_FROZEN, period=2 * math.pi / OMEGA,
                                     every=int(round(2.0 / DT)), steps=int(round(a.duration / DT))))
-    lmp = ["mpirun", "--allow-run-as-root", "-np", str(a.ranks), a.lmp] if a.ranks > 1 else [a.lmp]
+    lmp = lammps_command(a.lmp, a.ranks)
     t_lammps = run(lmp + ["-in", "in.couette", "-log", "log.lammps"], cwd=os.path.join(out, "lammps"),
                    log=os.path.join(out, "lammps", "stdout.txt"))
     t_sfrdem = run([sfrdem, "run", scene_file, "--out", os.path.join(out, "sfrdem"), "--force", "--threads", str(a.threads)],
@@ -160,18 +124,17 @@ def main():
     within = 0
     for r in sorted(p["sfrdem"]):
         (vs, es, ns), (vl, el, nl) = p["sfrdem"][r], p["lammps"][r]
-        z = (vs - vl) / math.hypot(es, el) if es > 0 and el > 0 else float("nan")
+        z = combined_z(vs, es, vl, el)
         within += abs(z) < 2
         result["bins"].append({"r": r, "sfrdem": vs, "sfrdem_uncertainty": es, "lammps": vl, "lammps_uncertainty": el, "z": z})
     result["bins_within_2_sigma"] = within
     with open(os.path.join(out, "lammps_couette_small.json"), "w") as f:
         json.dump(result, f, indent=2)
     hs, hl = result["half_width"]["sfrdem"], result["half_width"]["lammps"]
-    num = lambda x: float("nan") if x is None else x
     print("couette-small, shear %g tau, window %g..%g tau, fit 22..29.5 d" % (a.duration, *window))
     print("  b sfrdem %.3f +- %.3f d   LAMMPS %.3f +- %.3f d   difference %.1f combined sigma"
-          % (num(hs["value"]), num(hs["uncertainty"]), num(hl["value"]), num(hl["uncertainty"]),
-             (num(hs["value"]) - num(hl["value"])) / math.hypot(num(hs["uncertainty"]), num(hl["uncertainty"]))))
+          % (number(hs["value"]), number(hs["uncertainty"]), number(hl["value"]), number(hl["uncertainty"]),
+             combined_z(hs["value"], hs["uncertainty"], hl["value"], hl["uncertainty"])))
     print("  v/v_w bin by bin: %d of %d bins within 2 combined sigma" % (within, len(result["bins"])))
     print("  wall time: LAMMPS %.0f s on %d ranks, sfrdem %.0f s on %d threads" % (t_lammps, a.ranks, t_sfrdem, a.threads))
     print("  all numbers: %s" % os.path.join(out, "lammps_couette_small.json"))
