@@ -49,6 +49,9 @@ struct ScenarioType {
   std::function<double(const io::Config&)> estimate_particle_steps;
   // Key prefixes read only after the packing is made: cases differing only there share a packing.
   std::vector<std::string> post_packing_keys;
+  // Keys that shape a poured packing only; a case that takes a shared packing from a file sets them
+  // to null (they would be refused beside packing.method "file").
+  std::vector<std::string> pour_only_keys = {};
 };
 
 class ScenarioRegistry {

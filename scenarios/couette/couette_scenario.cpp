@@ -462,6 +462,7 @@ const ScenarioRegistration registration{{
       return ((packing_tau(c, n, filled.base_area()) - fill) + 0.5 * fill + kept_share * shear) * n / dt;
     },
     {"shear.", "measure.", "sfr.", "output."},
+    {"geometry.fill_inner_radius"},
 }};
 
 }  // namespace

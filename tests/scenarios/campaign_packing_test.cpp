@@ -7,6 +7,7 @@
 #include "scenarios/campaign/campaign_expansion.hpp"
 #include "scenarios/campaign/campaign_folder.hpp"
 #include "scenarios/campaign/packing_sharing.hpp"
+#include "scenarios/scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -48,6 +49,21 @@ TEST(CampaignPacking, ShearRatesShareOnePacking) {
   EXPECT_EQ(m["shared_packings"][0]["file"], "cases/" + maker.id + "/packing.dump");
   EXPECT_EQ(m["shared_packings"][0]["used_by"].size(), 6u);
   EXPECT_EQ(m["cases"][3]["packing_from"], maker.id);
+}
+
+// A poured packing may be filled from further in than the kept annulus (geometry.fill_inner_radius);
+// the cases that read it from the maker's file must not carry that key, which a file packing refuses.
+TEST(CampaignPacking, CasesReadingAPouredPackingDropItsPourOnlyKeys) {
+  json base = tiny_couette();
+  base["packing"] = {{"method", "pour"}, {"settle_time", 1}};
+  base["geometry"]["fill_inner_radius"] = 4;
+  const auto c = expand_with_base(base, R"({"vary": {"shear.angular_velocity": [0.05, 0.1]}})");
+  ASSERT_EQ(c.cases.size(), 2u);
+  EXPECT_EQ(c.cases[0].scene["geometry"]["fill_inner_radius"], 4);
+  EXPECT_EQ(c.cases[1].packing_from, c.cases[0].id);
+  EXPECT_TRUE(c.cases[1].scene["geometry"]["fill_inner_radius"].is_null());
+  for (const auto& k : c.cases)
+    EXPECT_NO_THROW(scenarios::ScenarioRegistry::find("couette")->make(io::Config(k.scene, k.id + ".json"))) << k.id;
 }
 
 TEST(CampaignPacking, EachFrictionGetsItsOwnPacking) {
