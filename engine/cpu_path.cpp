@@ -29,13 +29,9 @@ bool cpu_path_available(CpuPath path) {
     case CpuPath::automatic:
     case CpuPath::baseline: return true;
 #if SFRDEM_CPU_PATHS
-    // What the paths' target attributes (cpu_path_dispatch.hpp) let the compiler use.
-    case CpuPath::avx2:
-      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2");
-    case CpuPath::avx512:
-      return cpu_path_available(CpuPath::avx2) && __builtin_cpu_supports("avx512f") &&
-             __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
-             __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512cd");
+    // The levels the paths' target attributes (cpu_path_dispatch.hpp) compile for, as GCC defines them.
+    case CpuPath::avx2: return __builtin_cpu_supports("x86-64-v3") != 0;
+    case CpuPath::avx512: return __builtin_cpu_supports("x86-64-v4") != 0;
 #else
     default: return false;
 #endif
