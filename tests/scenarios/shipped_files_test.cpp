@@ -43,6 +43,8 @@ TEST(ShippedFiles, CampaignsExpand) {
     try {
       const auto c = scenarios::campaign::expand_campaign(scenarios::campaign::read_campaign_file(f));
       EXPECT_FALSE(c.cases.empty()) << f;
+      // Every case as its scene sees it, packings shared (a case reading a shared packing is checked too).
+      for (const auto& k : c.cases) c.type->make(io::Config(k.scene, f + ", case " + k.id));
     } catch (const std::exception& e) {
       ADD_FAILURE() << f << ": " << e.what();
     }
