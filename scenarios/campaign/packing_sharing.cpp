@@ -13,12 +13,6 @@ std::vector<std::string> post_packing_prefixes(const std::string& scenario) {
   return type ? type->post_packing_keys : std::vector<std::string>{};
 }
 
-namespace {
-std::vector<std::string> pour_only_keys(const std::string& scenario) {
-  const ScenarioType* type = ScenarioRegistry::find(scenario);
-  return type ? type->pour_only_keys : std::vector<std::string>{};
-}
-}  // namespace
 
 std::string shared_packing_file(const std::string& producer_id) { return "../cases/" + producer_id + "/packing.dump"; }
 
@@ -67,7 +61,7 @@ void share_packings(Campaign& campaign) {
     if (campaign.seed_derived) c.scene["seed"] = producer.scene["seed"];
     set_scene_value(c.scene, "packing.method", "file");
     set_scene_value(c.scene, "packing.file", shared_packing_file(producer.id));
-    for (const std::string& key : pour_only_keys(campaign.type->name))
+    for (const std::string& key : campaign.type->pour_only_keys)
       if (!scene_value(c.scene, key).is_null()) set_scene_value(c.scene, key, nullptr);
   }
 }

@@ -43,6 +43,20 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(T) * a.size()) == 0;
 }
 
+// The whole state a step carries to the next, bit for bit: particles (in slot order), their forces and
+// torques, and the contact histories.
+void expect_same_state(const Simulation& r, const Simulation& s, const std::string& label) {
+  const auto& a = r.particles();
+  const auto& b = s.particles();
+  EXPECT_TRUE(same_bits(a.id, b.id)) << label;
+  EXPECT_TRUE(same_bits(a.x, b.x)) << label;
+  EXPECT_TRUE(same_bits(a.v, b.v)) << label;
+  EXPECT_TRUE(same_bits(a.omega, b.omega)) << label;
+  EXPECT_TRUE(same_bits(a.f, b.f)) << label;
+  EXPECT_TRUE(same_bits(a.torque, b.torque)) << label;
+  EXPECT_TRUE(same_bits(r.neighbors().shear, s.neighbors().shear)) << label;
+}
+
 TEST(Determinism, OneTwoAndFourThreadsAgreeBitForBit) {
   Simulation reference = dense_packing(1, ThreadRuntime::tbb);
   reference.run(1000);
@@ -52,20 +66,10 @@ TEST(Determinism, OneTwoAndFourThreadsAgreeBitForBit) {
     for (int threads : {1, 2, 4}) {
       Simulation s = dense_packing(threads, runtime);
       s.run(1000);
-      const auto& a = reference.particles();
-      const auto& b = s.particles();
-      EXPECT_TRUE(same_bits(a.id, b.id)) << threads << " threads, " << thread_runtime_name(runtime);
-      EXPECT_TRUE(same_bits(a.x, b.x)) << threads << " threads, " << thread_runtime_name(runtime);
-      EXPECT_TRUE(same_bits(a.v, b.v)) << threads << " threads, " << thread_runtime_name(runtime);
-      EXPECT_TRUE(same_bits(a.omega, b.omega)) << threads << " threads, " << thread_runtime_name(runtime);
-      EXPECT_TRUE(same_bits(reference.neighbors().shear, s.neighbors().shear));
+      expect_same_state(reference, s, std::to_string(threads) + " threads, " + thread_runtime_name(runtime));
     }
 }
 
-// run(n) begins each next step in the finishing task of each block; it must give the bits of n calls
-// of step(). The scene has everything that pass touches: frozen and driven particles (placed by the
-// clock), a moving wall (its candidates and its histories), rebuilds and re-sorting (the driven group
-// moves far enough), for both integrators and on 1 and 2 threads.
 // Everything a step's force and finishing passes touch: frozen and driven particles (placed by the
 // clock), a moving wall (its candidates and its histories), rebuilds and re-sorting (the driven group
 // moves far enough).
@@ -96,15 +100,7 @@ TEST(Determinism, RunAgreesWithSingleStepsBitForBit) {
       ASSERT_GT(ran.statistics().wall_contacts, 10u) << label;
       EXPECT_EQ(stepped.time(), ran.time()) << label;
       EXPECT_EQ(stepped.statistics().rebuilds, ran.statistics().rebuilds) << label;
-      const auto& a = stepped.particles();
-      const auto& b = ran.particles();
-      EXPECT_TRUE(same_bits(a.id, b.id)) << label;
-      EXPECT_TRUE(same_bits(a.x, b.x)) << label;
-      EXPECT_TRUE(same_bits(a.v, b.v)) << label;
-      EXPECT_TRUE(same_bits(a.omega, b.omega)) << label;
-      EXPECT_TRUE(same_bits(a.f, b.f)) << label;
-      EXPECT_TRUE(same_bits(a.torque, b.torque)) << label;
-      EXPECT_TRUE(same_bits(stepped.neighbors().shear, ran.neighbors().shear)) << label;
+      expect_same_state(stepped, ran, label);
       EXPECT_EQ(stepped.elastic_energy(), ran.elastic_energy()) << label;
     }
 }
@@ -128,22 +124,16 @@ TEST(Determinism, EveryCpuPathGivesTheBaselineBits) {
       EXPECT_EQ(s.settings().cpu_path, path);
       s.run(600);
       const std::string label = std::string(cpu_path_name(path)) + (hooke ? ", Hooke" : ", Hertz");
-      const auto& a = reference.particles();
-      const auto& b = s.particles();
-      EXPECT_TRUE(same_bits(a.x, b.x)) << label;
-      EXPECT_TRUE(same_bits(a.v, b.v)) << label;
-      EXPECT_TRUE(same_bits(a.omega, b.omega)) << label;
-      EXPECT_TRUE(same_bits(a.f, b.f)) << label;
-      EXPECT_TRUE(same_bits(a.torque, b.torque)) << label;
-      EXPECT_TRUE(same_bits(reference.neighbors().shear, s.neighbors().shear)) << label;
+      expect_same_state(reference, s, label);
       EXPECT_EQ(reference.last_health().kinetic_energy, s.last_health().kinetic_energy) << label;
       EXPECT_EQ(reference.statistics().rebuilds, s.statistics().rebuilds) << label;
     }
   }
 }
 
+// A simulation left on `automatic` runs a concrete path, the widest there is.
 TEST(Determinism, AutomaticPathIsTheWidestAndUnknownOnesAreRefused) {
-  EXPECT_EQ(resolve_cpu_path(CpuPath::automatic), available_cpu_paths().back());
+  EXPECT_EQ(Simulation{SimulationSettings{}}.settings().cpu_path, available_cpu_paths().back());
   EXPECT_THROW(parse_cpu_path("sse9"), std::invalid_argument);
   for (const CpuPath p : {CpuPath::avx2, CpuPath::avx512}) {
     SimulationSettings settings;
