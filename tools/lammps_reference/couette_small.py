@@ -11,13 +11,12 @@ writes the half-widths and the profiles bin by bin, each with its blocked-jackkn
 
 The packing is a LAMMPS text dump (ITEM: ATOMS id type x y z vx vy vz radius); the project ships none
 (the peers' copy lives outside it). Needs `lmp` and `mpirun` (Debian packages lammps, openmpi-bin)."""
-import argparse
 import json
 import math
 import os
 import sys
 
-from identical_input import combined_z, lammps_command, number, read_dump, run, write_data, write_packing_dump
+from identical_input import combined_z, number, parse_arguments, read_dump, run_both, write_data, write_packing_dump
 
 OMEGA = 0.01
 R_BAND, R_FROZEN, R_LO, R_HI = 20.0, 30.0, 17.5, 32.5
@@ -81,43 +80,21 @@ def profile(folder):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--packing", required=True, help="the settled couette-small packing, a LAMMPS text dump")
-    ap.add_argument("--sfrdem", default="build/sfrdem")
-    ap.add_argument("--lmp", default="lmp")
-    ap.add_argument("--out", default="results/lammps-couette-small")
-    ap.add_argument("--ranks", type=int, default=2)
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--duration", type=float, default=150.0, help="shear time, tau (the window is its last two thirds)")
-    a = ap.parse_args()
-    out = os.path.abspath(a.out)
-    sfrdem = os.path.abspath(a.sfrdem)
-    os.makedirs(os.path.join(out, "lammps", "frames"), exist_ok=True)
+    a = parse_arguments(__doc__, "couette-small", 150.0, "shear time, tau (the window is its last two thirds)")
+    out = a.out
     window = (a.duration / 3.0, a.duration)
     atoms = read_dump(a.packing)
     top = max(t["z"] for t in atoms) + 5.0
     write_data(os.path.join(out, "lammps", "couette.data"), "couette-small settled packing", atoms,
                ((-34, 34), (-34, 34), (-1, top)))
     write_packing_dump(os.path.join(out, "packing.dump"), atoms, ((-34, 34), (-34, 34), (-1, 40)))
-    scene = sfrdem_scene(os.path.join(out, "packing.dump"), a.duration, window)
-    scene_file = os.path.join(out, "scene.json")
-    with open(scene_file, "w") as f:
-        json.dump(scene, f, indent=2)
-    with open(os.path.join(out, "lammps", "in.couette"), "w") as f:
-        f.write(LAMMPS_INPUT.format(dt=DT, r_band=R_BAND, r_frozen=R_FROZEN, period=2 * math.pi / OMEGA,
-                                    every=int(round(2.0 / DT)), steps=int(round(a.duration / DT))))
-    lmp = lammps_command(a.lmp, a.ranks)
-    t_lammps = run(lmp + ["-in", "in.couette", "-log", "log.lammps"], cwd=os.path.join(out, "lammps"),
-                   log=os.path.join(out, "lammps", "stdout.txt"))
-    t_sfrdem = run([sfrdem, "run", scene_file, "--out", os.path.join(out, "sfrdem"), "--force", "--threads", str(a.threads)],
-                   log=os.path.join(out, "sfrdem.log"))
-    run([sfrdem, "measure", scene_file, "--frames", os.path.join(out, "lammps", "frames"), "--start", "0",
-         "--out", os.path.join(out, "lammps-measured"), "--force"], log=os.path.join(out, "measure.log"))
+    lammps_input = LAMMPS_INPUT.format(dt=DT, r_band=R_BAND, r_frozen=R_FROZEN, period=2 * math.pi / OMEGA,
+                                       every=int(round(2.0 / DT)), steps=int(round(a.duration / DT)))
     # sfrdem's clock starts its shear after the settle check of the file packing (a few steps at most).
-    runs = {"sfrdem": os.path.join(out, "sfrdem"), "lammps": os.path.join(out, "lammps-measured")}
+    runs, wall = run_both(a, sfrdem_scene(os.path.join(out, "packing.dump"), a.duration, window), lammps_input)
     b = {k: json.load(open(os.path.join(d, "comparison.json")))["comparison"] for k, d in runs.items()}
     p = {k: profile(d) for k, d in runs.items()}
-    result = {"window": window, "wall_seconds": {"lammps": t_lammps, "sfrdem": t_sfrdem}, "half_width": {}, "bins": []}
+    result = {"window": window, "wall_seconds": wall, "half_width": {}, "bins": []}
     for k in runs:
         result["half_width"][k] = {"value": b[k]["half_width_dem"], "uncertainty": b[k]["half_width_dem_uncertainty"],
                                    "plateau": b[k].get("half_width_dem_uncertainty_plateau")}
@@ -136,7 +113,7 @@ def main():
           % (number(hs["value"]), number(hs["uncertainty"]), number(hl["value"]), number(hl["uncertainty"]),
              combined_z(hs["value"], hs["uncertainty"], hl["value"], hl["uncertainty"])))
     print("  v/v_w bin by bin: %d of %d bins within 2 combined sigma" % (within, len(result["bins"])))
-    print("  wall time: LAMMPS %.0f s on %d ranks, sfrdem %.0f s on %d threads" % (t_lammps, a.ranks, t_sfrdem, a.threads))
+    print("  wall time: LAMMPS %.0f s on %d ranks, sfrdem %.0f s on %d threads" % (wall["lammps"], a.ranks, wall["sfrdem"], a.threads))
     print("  all numbers: %s" % os.path.join(out, "lammps_couette_small.json"))
 
 

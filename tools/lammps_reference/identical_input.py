@@ -1,7 +1,9 @@
 """What the identical-input checks against Debian's LAMMPS share (couette_small.py, silo_small.py):
 reading the peers' settled packings, writing them for both engines, running a program with its output
 to a log, and comparing two measured values by their combined error."""
+import argparse
 import gzip
+import json
 import math
 import os
 import subprocess
@@ -56,6 +58,41 @@ def run(cmd, cwd=None, log=None):
 
 def lammps_command(lmp, ranks):
     return ["mpirun", "--allow-run-as-root", "-np", str(ranks), lmp] if ranks > 1 else [lmp]
+
+
+def parse_arguments(description, scene, default_duration, duration_help):
+    """The options every check takes; out and sfrdem made absolute, out/lammps/frames created."""
+    ap = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--packing", required=True, help="the settled %s packing, a LAMMPS text dump" % scene)
+    ap.add_argument("--sfrdem", default="build/sfrdem")
+    ap.add_argument("--lmp", default="lmp")
+    ap.add_argument("--out", default="results/lammps-" + scene)
+    ap.add_argument("--ranks", type=int, default=2)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--duration", type=float, default=default_duration, help=duration_help)
+    a = ap.parse_args()
+    a.out = os.path.abspath(a.out)
+    a.sfrdem = os.path.abspath(a.sfrdem)
+    os.makedirs(os.path.join(a.out, "lammps", "frames"), exist_ok=True)
+    return a
+
+
+def run_both(a, scene, lammps_input):
+    """Writes the sfrdem scene and the LAMMPS input, runs LAMMPS, sfrdem, and `sfrdem measure` on
+    LAMMPS's frames (from t = 0). Returns the two measured folders and the engines' wall times."""
+    scene_file = os.path.join(a.out, "scene.json")
+    with open(scene_file, "w") as f:
+        json.dump(scene, f, indent=2)
+    with open(os.path.join(a.out, "lammps", "in.lammps"), "w") as f:
+        f.write(lammps_input)
+    t_lammps = run(lammps_command(a.lmp, a.ranks) + ["-in", "in.lammps", "-log", "log.lammps"],
+                   cwd=os.path.join(a.out, "lammps"), log=os.path.join(a.out, "lammps", "stdout.txt"))
+    folders = {"sfrdem": os.path.join(a.out, "sfrdem"), "lammps": os.path.join(a.out, "lammps-measured")}
+    t_sfrdem = run([a.sfrdem, "run", scene_file, "--out", folders["sfrdem"], "--force", "--threads", str(a.threads)],
+                   log=os.path.join(a.out, "sfrdem.log"))
+    run([a.sfrdem, "measure", scene_file, "--frames", os.path.join(a.out, "lammps", "frames"), "--start", "0",
+         "--out", folders["lammps"], "--force"], log=os.path.join(a.out, "measure.log"))
+    return folders, {"lammps": t_lammps, "sfrdem": t_sfrdem}
 
 
 def number(x):

@@ -14,12 +14,11 @@ the Gaussian variances, each with its blocked-jackknife error.
 LAMMPS has no slotted plane: its floor is two blocks (`fix wall/gran/region` on regions x < -3 and
 x > 3 below z = 0, outside them), whose top faces and edges are the floor and the slot's edges. Needs
 `lmp` and `mpirun` (Debian packages lammps, openmpi-bin)."""
-import argparse
 import json
 import os
 import sys
 
-from identical_input import combined_z, lammps_command, read_dump, run, write_data, write_packing_dump
+from identical_input import combined_z, parse_arguments, read_dump, run_both, write_data, write_packing_dump
 
 HALF_WIDTH, DEPTH, ORIFICE, DELETE_BELOW = 20.0, 8.0, 3.0, -5.0
 DT = 1e-4
@@ -81,18 +80,8 @@ def measured(folder):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--packing", required=True, help="the settled silo-small packing, a LAMMPS text dump")
-    ap.add_argument("--sfrdem", default="build/sfrdem")
-    ap.add_argument("--lmp", default="lmp")
-    ap.add_argument("--out", default="results/lammps-silo-small")
-    ap.add_argument("--ranks", type=int, default=2)
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--duration", type=float, default=60.0, help="drain time, tau (the window is its last two thirds)")
-    a = ap.parse_args()
-    out = os.path.abspath(a.out)
-    sfrdem = os.path.abspath(a.sfrdem)
-    os.makedirs(os.path.join(out, "lammps", "frames"), exist_ok=True)
+    a = parse_arguments(__doc__, "silo-small", 60.0, "drain time, tau (the window is its last two thirds)")
+    out = a.out
     window = (a.duration / 3.0, a.duration)
     atoms = read_dump(a.packing)
     top = max(t["z"] for t in atoms) + 5.0
@@ -100,20 +89,11 @@ def main():
                ((-HALF_WIDTH, HALF_WIDTH), (0.0, DEPTH), (DELETE_BELOW - 5.0, top)))
     write_packing_dump(os.path.join(out, "packing.dump"), atoms, ((-HALF_WIDTH, HALF_WIDTH), (0.0, DEPTH), (-8.0, top)),
                        periodic="ff pp ff")
-    scene_file = os.path.join(out, "scene.json")
-    with open(scene_file, "w") as f:
-        json.dump(sfrdem_scene(os.path.join(out, "packing.dump"), a.duration, window), f, indent=2)
-    with open(os.path.join(out, "lammps", "in.silo"), "w") as f:
-        f.write(LAMMPS_INPUT.format(dt=DT, w=HALF_WIDTH, w2=HALF_WIDTH + 5.0, a=ORIFICE, below=DELETE_BELOW,
-                                    every=int(round(1.0 / DT)), steps=int(round(a.duration / DT))))
-    t_lammps = run(lammps_command(a.lmp, a.ranks) + ["-in", "in.silo", "-log", "log.lammps"],
-                   cwd=os.path.join(out, "lammps"), log=os.path.join(out, "lammps", "stdout.txt"))
-    t_sfrdem = run([sfrdem, "run", scene_file, "--out", os.path.join(out, "sfrdem"), "--force", "--threads", str(a.threads)],
-                   log=os.path.join(out, "sfrdem.log"))
-    run([sfrdem, "measure", scene_file, "--frames", os.path.join(out, "lammps", "frames"), "--start", "0",
-         "--out", os.path.join(out, "lammps-measured"), "--force"], log=os.path.join(out, "measure.log"))
-    m = {"sfrdem": measured(os.path.join(out, "sfrdem")), "lammps": measured(os.path.join(out, "lammps-measured"))}
-    result = {"window": window, "wall_seconds": {"lammps": t_lammps, "sfrdem": t_sfrdem}, "observables": []}
+    lammps_input = LAMMPS_INPUT.format(dt=DT, w=HALF_WIDTH, w2=HALF_WIDTH + 5.0, a=ORIFICE, below=DELETE_BELOW,
+                                       every=int(round(1.0 / DT)), steps=int(round(a.duration / DT)))
+    folders, wall = run_both(a, sfrdem_scene(os.path.join(out, "packing.dump"), a.duration, window), lammps_input)
+    m = {k: measured(d) for k, d in folders.items()}
+    result = {"window": window, "wall_seconds": wall, "observables": []}
     print("silo-small drain, %g tau, window %g..%g tau after the slot opens" % (a.duration, *window))
     for key, (vs, es) in m["sfrdem"].items():
         vl, el = m["lammps"].get(key, (None, None))
@@ -124,7 +104,7 @@ def main():
               % (key, vs, es, vl if vl is not None else float("nan"), el if el is not None else float("nan"), z))
     with open(os.path.join(out, "lammps_silo_small.json"), "w") as f:
         json.dump(result, f, indent=2)
-    print("  wall time: LAMMPS %.0f s on %d ranks, sfrdem %.0f s on %d threads" % (t_lammps, a.ranks, t_sfrdem, a.threads))
+    print("  wall time: LAMMPS %.0f s on %d ranks, sfrdem %.0f s on %d threads" % (wall["lammps"], a.ranks, wall["sfrdem"], a.threads))
     print("  all numbers: %s" % os.path.join(out, "lammps_silo_small.json"))
 
 
