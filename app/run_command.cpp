@@ -1,12 +1,16 @@
 // sfrdem run FILE.json [--out DIR] [--threads N] [--force]
 #include "app/command.hpp"
 #include "app/recorded_outcome.hpp"
+#include "io/atomic_file.hpp"
+#include "io/folder_lock.hpp"
+#include "io/json_path.hpp"
 #include "scenarios/run/scene_run.hpp"
 #include "scenarios/scenario.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
+#include <memory>
 
 namespace sfrdem::app {
 namespace {
@@ -24,20 +28,32 @@ void run_scene(const RunArguments& a) {
   namespace fs = std::filesystem;
   // Every input problem is found before anything is written.
   scenarios::LoadedScene scene = scenarios::load_scene_file(a.file);
+  scene.scenario->check_input_files();
   const bool resume = !a.resume.empty();
   const std::string out =
       resume ? a.resume : (a.out.empty() ? (fs::path("results") / fs::path(a.file).stem()).string() : a.out);
+  // Held until the run ends: no second run writes into this folder meanwhile.
+  std::unique_ptr<io::FolderLock> lock;
   if (resume) {
     io::prepare_results_folder(out, io::FolderMode::resume, false);
+    lock = std::make_unique<io::FolderLock>(out);
     const auto previous = io::Manifest::read(out);
     if (previous.value("status", "") == "finished")
       throw io::ConfigError(out, "", "holds a finished run: nothing to resume");
-    if (previous.value("inputs", nlohmann::json()) != scene.config.json())
-      throw io::ConfigError(a.file, "", "its inputs differ from those of the run in " + out + ": cannot resume it");
+    if (const auto keys = io::differing_paths_text(previous.value("inputs", nlohmann::json()), scene.config.json());
+        !keys.empty())
+      throw io::ConfigError(a.file, "", "its inputs differ from those of the run in " + out + " (at " + keys +
+                                            "): cannot resume it");
     if (!scenarios::SceneRun::has_checkpoint(out))
       throw io::ConfigError(out, "", "has no checkpoint.bin to resume from");
+    scenarios::SceneRun::check_checkpoint(out, &scene.config.json());
+    if (const std::size_t stale = io::remove_stale_temporaries(out))
+      spdlog::info("{}: removed {} partial file{} left by the interrupted run", out, stale, stale == 1 ? "" : "s");
   } else {
+    // A folder that exists is locked before --force may clear it: a live run's folder is never cleared.
+    if (fs::is_directory(out)) lock = std::make_unique<io::FolderLock>(out);
     io::prepare_results_folder(out, io::FolderMode::fresh, a.force);
+    if (!lock) lock = std::make_unique<io::FolderLock>(out);
   }
   scenarios::RunOptions options;
   options.output_dir = out;

@@ -12,7 +12,8 @@ namespace sfrdem {
 
 namespace {
 constexpr char kMagic[8] = {'S', 'F', 'R', 'D', 'E', 'M', 'S', 'T'};
-constexpr std::uint32_t kFormatVersion = 6;
+// 7: the last step's health sample (a resumed run's first checks read it before its first step).
+constexpr std::uint32_t kFormatVersion = 7;
 
 template <class T>
 void put(std::ostream& out, const T& value) {
@@ -47,6 +48,37 @@ void put_particle(std::ostream& out, const ParticleState& q) {
   put(out, q.radius);
   put(out, q.mass);
   put(out, q.group);
+}
+void put_health(std::ostream& out, const StepHealth& h) {
+  put(out, h.max_overlap_fraction);
+  put(out, h.overlap_id_i);
+  put(out, h.overlap_id_j);
+  std::vector<char> wall(h.overlap_wall.begin(), h.overlap_wall.end());
+  put_vector(out, wall);
+  put(out, h.overlap_position);
+  put(out, h.max_speed_squared);
+  put(out, h.fastest_id);
+  put(out, h.non_finite);
+  put(out, h.non_finite_id);
+  put(out, h.non_finite_position);
+  put(out, h.kinetic_energy);
+}
+StepHealth get_health(std::istream& in) {
+  StepHealth h;
+  h.max_overlap_fraction = get<double>(in);
+  h.overlap_id_i = get<std::uint64_t>(in);
+  h.overlap_id_j = get<std::uint64_t>(in);
+  std::vector<char> wall;
+  get_vector(in, wall);
+  h.overlap_wall.assign(wall.begin(), wall.end());
+  h.overlap_position = get<Vec3>(in);
+  h.max_speed_squared = get<double>(in);
+  h.fastest_id = get<std::uint64_t>(in);
+  h.non_finite = get<bool>(in);
+  h.non_finite_id = get<std::uint64_t>(in);
+  h.non_finite_position = get<Vec3>(in);
+  h.kinetic_energy = get<double>(in);
+  return h;
 }
 ParticleState get_particle(std::istream& in) {
   ParticleState q;
@@ -109,6 +141,7 @@ void Simulation::save_state(std::ostream& out) const {
   const std::vector<HealthMonitor::Sample> window(monitor_.window().begin(), monitor_.window().end());
   put_vector(out, window);
   put(out, monitor_.steps_seen());
+  put_health(out, health_);
   if (!out) throw std::runtime_error("could not write the simulation state");
 }
 
@@ -165,6 +198,7 @@ void Simulation::load_state(std::istream& in) {
   get_vector(in, window);
   const auto steps_seen = get<std::uint64_t>(in);
   monitor_.restore(std::deque<HealthMonitor::Sample>(window.begin(), window.end()), steps_seen);
+  health_ = get_health(in);
   const std::size_t n = p.id.size();
   if (p.x.size() != n || x_at_build_.size() != n || list_.offset.size() != n + 1 || wall_shear_.size() != n * wall_slots_ || wall_touching_.size() != n || driven_origin_.size() != n || driven_start_.size() != n ||
       layout_.start.size() != static_cast<std::size_t>(layout_.count) + 1 || layout_.start.back() != n ||

@@ -45,7 +45,9 @@ void prepare_results_folder(const std::string& dir, FolderMode mode, bool force)
     }
     for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
   }
-  fs::create_directories(dir);
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw ConfigError(dir, "", "cannot make the results folder: " + error.message());
 }
 
 Manifest::Manifest(std::string dir, const BuildInfo& build, const std::string& input_file,

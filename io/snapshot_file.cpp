@@ -3,8 +3,8 @@
 #include "measure/profile_serialization.hpp"
 #include "engine/simulation.hpp"
 #include "io/atomic_file.hpp"
-
-#include <zlib.h>
+#include "io/checksum.hpp"
+#include "io/config_error.hpp"
 
 #include <fstream>
 #include <iterator>
@@ -22,18 +22,6 @@ constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8 + 8 + 4 + 24 + 24 + 8 + 24 + 
 constexpr std::size_t kChecksumBytes = 4;
 
 std::size_t record_bytes(bool with_velocities) { return 8 + 24 + (with_velocities ? 24 : 0) + 1; }
-
-std::uint32_t checksum(const std::string& bytes, std::size_t length) {
-  uLong crc = crc32(0L, Z_NULL, 0);
-  const auto* data = reinterpret_cast<const Bytef*>(bytes.data());
-  // zlib takes uInt lengths: feed large files in pieces.
-  for (std::size_t done = 0; done < length;) {
-    const auto piece = static_cast<uInt>(std::min<std::size_t>(length - done, 1u << 30));
-    crc = crc32(crc, data + done, piece);
-    done += piece;
-  }
-  return static_cast<std::uint32_t>(crc);
-}
 
 void check_consistent(const SnapshotFrame& f) {
   const std::size_t n = f.positions.id.size();
@@ -78,7 +66,7 @@ void write_snapshot(const std::string& path, const SnapshotFrame& frame) {
     buffer.write(&g, 1);
   }
   std::string bytes = std::move(buffer).str();
-  const std::uint32_t crc = checksum(bytes, bytes.size());
+  const std::uint32_t crc = crc32_of(bytes.data(), bytes.size());
   write_atomically(
       path,
       [&](std::ostream& out) {
@@ -92,11 +80,12 @@ SnapshotFrame read_snapshot(const std::string& path) {
   std::string bytes;
   {
     std::ifstream file(path, std::ios::binary);
-    if (!file) throw std::runtime_error(path + ": cannot open the snapshot file");
+    if (!file) throw ConfigError(path, "", "cannot open the snapshot file");
     bytes.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
     if (file.bad()) throw std::runtime_error(path + ": read error");
   }
-  const auto fail = [&](const std::string& reason) -> void { throw std::runtime_error(path + ": " + reason); };
+  // A damaged or foreign file is bad input (exit 2), named with what is wrong with it.
+  const auto fail = [&](const std::string& reason) -> void { throw ConfigError(path, "", reason); };
   if (bytes.size() >= 8 && bytes.compare(0, 8, kMagic, 8) != 0)
     fail("is not an sfrdem snapshot (wrong magic)");
   if (bytes.size() < kHeaderBytes)
@@ -137,7 +126,7 @@ SnapshotFrame read_snapshot(const std::string& path) {
   const std::size_t crc_at = bytes.size() - kChecksumBytes;
   std::uint32_t stored = 0;
   for (int k = 0; k < 4; ++k) stored |= std::uint32_t{static_cast<unsigned char>(bytes[crc_at + k])} << (8 * k);
-  if (stored != checksum(bytes, crc_at)) fail("is corrupt (checksum mismatch)");
+  if (stored != crc32_of(bytes.data(), crc_at)) fail("is corrupt (checksum mismatch)");
 
   p.id.resize(n);
   p.x.resize(n);

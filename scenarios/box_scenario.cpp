@@ -41,20 +41,16 @@ class BoxScenario : public Scenario {
     const Vec3 lo = config.vector3("box.lo"), hi = config.vector3("box.hi");
     for (int a = 0; a < 3; ++a)
       if (!(hi[a] > lo[a])) config.error("box.hi", "must exceed box.lo on every axis");
+    // The whole scene is built once here, so that everything its particles and walls can get wrong
+    // is found before a results folder exists (the run builds it again with its own thread count).
+    build(1);
   }
 
   void run(const RunOptions& options, io::Manifest& manifest) override {
     namespace fs = std::filesystem;
-    auto simulation = make_simulation(config_, options.threads);
-    add_particles(config_, *simulation);
+    auto simulation = build(options.threads);
     const auto periodic = config_.flags3("box.periodic");
     const Vec3 lo = config_.vector3("box.lo"), hi = config_.vector3("box.hi");
-    simulation->boundaries().set_periodic_box(lo, hi, periodic);
-    try {
-      simulation->initialise();
-    } catch (const std::invalid_argument& e) {
-      config_.error("box", e.what());
-    }
     spdlog::info("box: {} particles, {} walls, {} law, dt = {} tau; {}", simulation->particles().size(),
                  simulation->walls().size(), law_name(simulation->settings().law), simulation->dt(),
                  describe_time_step(simulation->time_step_context()));
@@ -120,6 +116,19 @@ class BoxScenario : public Scenario {
   }
 
  private:
+  std::unique_ptr<Simulation> build(int threads) const {
+    auto simulation = make_simulation(config_, threads);
+    add_particles(config_, *simulation);
+    simulation->boundaries().set_periodic_box(config_.vector3("box.lo"), config_.vector3("box.hi"),
+                                              config_.flags3("box.periodic"));
+    try {
+      simulation->initialise();
+    } catch (const std::invalid_argument& e) {
+      config_.error("box", e.what());
+    }
+    return simulation;
+  }
+
   io::Config config_;
 };
 

@@ -105,6 +105,19 @@ void ChapterScene::measure_frames(const std::string& frames, double start, const
   measure_again("", results, manifest);
 }
 
+io::LammpsParticles ChapterScene::read_packing_file() const {
+  if (config_.text("packing.file").empty()) config_.error("packing.file", "is required when packing.method is file");
+  try {
+    return io::read_lammps_dump(path_relative_to(config_.file(), config_.text("packing.file")));
+  } catch (const std::runtime_error& e) {
+    config_.error("packing.file", e.what());
+  }
+}
+
+void ChapterScene::check_input_files() const {
+  if (config_.text("packing.method") == "file") read_packing_file();
+}
+
 void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
   output_dir_ = options.output_dir;
   frames_ = (fs::path(output_dir_) / "snapshots").string();
@@ -116,10 +129,11 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
       output_dir_, ParticleOutputSettings{config_.number("output.dump_every"), config_.number("output.vtk_every"), 0.0, 0.0},
       box_lo, box_hi);
   InterruptGuard guard;
-  SceneRun run(sim, output_dir_, config_.number("output.checkpoint_every"), [this](std::ostream& out) { save_state(out); },
+  SceneRun run(sim, output_dir_, config_.json(), config_.number("output.checkpoint_every"),
+               [this](std::ostream& out) { save_state(out); },
                options.stop_at);
   if (options.resume) {
-    SceneRun::restore(output_dir_, sim, [this](std::istream& in) { load_state(in); });
+    SceneRun::restore(output_dir_, sim, [this](std::istream& in) { load_state(in); }, config_.json());
     spdlog::info("{}: resumed at t = {:.3f} tau (phase {})", name_, sim.time(), phase_);
   } else {
     const std::string method = config_.text("packing.method");
@@ -134,15 +148,7 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
       for (const ParticleState& p : loose_fill(fill)) sim.particles().add(p);
       phase_ = kSettle;
     } else if (method == "file") {
-      const std::string file = path_relative_to(config_.file(), config_.text("packing.file"));
-      if (config_.text("packing.file").empty()) config_.error("packing.file", "is required when packing.method is file");
-      io::LammpsParticles loaded;
-      try {
-        loaded = io::read_lammps_dump(file);
-      } catch (const std::runtime_error& e) {
-        config_.error("packing.file", e.what());
-      }
-      for (const ParticleState& p : loaded.particles) sim.particles().add(p);
+      for (const ParticleState& p : read_packing_file().particles) sim.particles().add(p);
       phase_ = kSettle;
     }
     try {
@@ -153,7 +159,9 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
   }
   make_packing(sim, run);
   run_scene_phases(sim, run);
-  record_thermo(sim);
+  // The closing row, once: a run resumed from its final checkpoint (killed while it wrote its
+  // results) holds it already.
+  if (const auto times = thermo_.column("time"); times.empty() || times.back() != sim.time()) record_thermo(sim);
   run.checkpoint();
   thermo_.write((fs::path(output_dir_) / "thermo.csv").string());
 

@@ -5,6 +5,7 @@
 #include "engine/simulation.hpp"
 #include "measure/profile_frame.hpp"
 #include "io/csv_table.hpp"
+#include "io/lammps_files.hpp"
 #include "scenarios/packing/packing_stats.hpp"
 #include "scenarios/packing/pour.hpp"
 #include "scenarios/run/particle_outputs.hpp"
@@ -23,12 +24,18 @@ class ChapterScene : public Scenario {
   void remeasure(const std::string& run_dir, const nlohmann::json& run_manifest, const RunOptions& options,
                  io::Manifest& manifest) override;
   void measure_frames(const std::string& frames, double start, const RunOptions& options, io::Manifest& manifest) override;
+  void check_input_files() const override;
+  PlannedParticles planned_particles() const override {
+    return {static_cast<double>(particle_count()), "particles.count"};
+  }
 
  protected:
   explicit ChapterScene(io::Config config, std::string name);
 
   // The scene's geometry: walls (added before initialise), boundaries, driven motion.
   virtual void build(Simulation& simulation) = 0;
+  // packing.file's particles (packing.method "file"); io::ConfigError when it cannot be read.
+  io::LammpsParticles read_packing_file() const;
   // Where the packing goes: the generator fills it, the pour inserts at its top.
   virtual FillRegion fill_region() const = 0;
   virtual std::uint64_t particle_count() const = 0;

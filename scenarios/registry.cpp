@@ -1,5 +1,7 @@
 #include "scenarios/scenario.hpp"
 
+#include "scenarios/resource_check.hpp"
+
 #include <algorithm>
 #include <map>
 
@@ -48,6 +50,9 @@ LoadedScene load_scene(const nlohmann::json& input, const std::string& file) {
   scene.type = type;
   scene.config = io::Config(resolved, file);
   scene.scenario = type->make(scene.config);
+  if (const auto planned = scene.scenario->planned_particles(); planned.count > 0)
+    check_particles_fit(scene.config, planned.key, planned.count);
+  if (type->estimate_particle_steps) check_cost_is_finite(scene.config, type->estimate_particle_steps(scene.config));
   return scene;
 }
 

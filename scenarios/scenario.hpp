@@ -27,6 +27,17 @@ struct RunOptions {
 class Scenario {
  public:
   virtual ~Scenario() = default;
+  // Reads the files the scene's input names (a packing, a LAMMPS data file) and throws io::ConfigError
+  // for one that is missing or damaged. `sfrdem run` calls it before it makes the results folder; a
+  // campaign's validation does not, since a shared packing is written by an earlier case.
+  virtual void check_input_files() const {}
+  // The particles the scene will hold at most, and the key that sets them, for the resource check
+  // of load_scene (scenarios/resource_check.hpp); a count of 0 where the scene cannot say up front.
+  struct PlannedParticles {
+    double count = 0;
+    std::string key;
+  };
+  virtual PlannedParticles planned_particles() const { return {}; }
   // Runs the scene, writing everything into options.output_dir (prepared by the caller).
   virtual void run(const RunOptions& options, io::Manifest& manifest) = 0;
   // Measures the finished run in `run_dir` (its manifest: `run_manifest`) again from its snapshot

@@ -4,7 +4,9 @@
 #include "engine/time_step_rule.hpp"
 #include "io/engine_config.hpp"
 #include "io/lammps_files.hpp"
+#include "scenarios/resource_check.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -76,14 +78,26 @@ void add_particles(const io::Config& config, Simulation& simulation) {
     const double speed = config.number("particles.lattice.speed");
     if (a < d + 2.0 * jitter)
       config.error("particles.lattice.spacing", "must be at least diameter + 2 jitter so that no particles overlap");
-    for (int axis = 0; axis < 3; ++axis)
+    // Sites per axis, counted before anything is allocated; the loops count in integers, so that a
+    // far-off region (where adding the spacing would not move the coordinate) still ends.
+    std::array<std::uint64_t, 3> n{};
+    double sites = 1;
+    for (int axis = 0; axis < 3; ++axis) {
       if (!(hi[axis] - lo[axis] >= d)) config.error("particles.lattice.hi", "the lattice region holds no particle");
+      const double along = std::floor((hi[axis] - lo[axis] - d) / a + 1e-12) + 1.0;
+      sites *= along;
+      n[axis] = along < 1e18 ? static_cast<std::uint64_t>(along) : 0;
+    }
+    check_particles_fit(config, "particles.lattice", sites);
     Random random(static_cast<std::uint64_t>(config.integer("particles.seed")));
     const double mass = config.number("particles.density") * M_PI / 6.0 * d * d * d;
     std::uint64_t id = 1;
-    for (double z = lo.z() + 0.5 * d; z <= hi.z() - 0.5 * d + 1e-12; z += a)
-      for (double y = lo.y() + 0.5 * d; y <= hi.y() - 0.5 * d + 1e-12; y += a)
-        for (double x = lo.x() + 0.5 * d; x <= hi.x() - 0.5 * d + 1e-12; x += a) {
+    for (std::uint64_t iz = 0; iz < n[2]; ++iz)
+      for (std::uint64_t iy = 0; iy < n[1]; ++iy)
+        for (std::uint64_t ix = 0; ix < n[0]; ++ix) {
+          const double x = lo.x() + 0.5 * d + static_cast<double>(ix) * a;
+          const double y = lo.y() + 0.5 * d + static_cast<double>(iy) * a;
+          const double z = lo.z() + 0.5 * d + static_cast<double>(iz) * a;
           ParticleState p;
           p.id = id++;
           p.x = Vec3(x, y, z);

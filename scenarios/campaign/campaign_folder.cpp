@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
+#include "io/json_path.hpp"
 #include "io/results_folder.hpp"
 #include "scenarios/run/scene_run.hpp"
 
@@ -12,26 +13,6 @@ namespace sfrdem::scenarios::campaign {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-namespace {
-
-// The first key where two scenes differ, to say why a folder cannot be reused.
-std::string first_difference(const json& a, const json& b, const std::string& path = "") {
-  if (a.is_object() && b.is_object()) {
-    for (const auto& [k, v] : a.items()) {
-      const std::string p = path.empty() ? k : path + "." + k;
-      if (!b.contains(k)) return p;
-      const std::string d = first_difference(v, b[k], p);
-      if (!d.empty()) return d;
-    }
-    for (const auto& [k, v] : b.items())
-      if (!a.contains(k)) return path.empty() ? k : path + "." + k;
-    return "";
-  }
-  return a == b ? "" : (path.empty() ? "(the whole scene)" : path);
-}
-
-}  // namespace
 
 CaseStatus read_case_status(const CampaignLayout& layout, const CampaignCase& c) {
   const std::string dir = layout.case_dir(c.id);
@@ -45,8 +26,8 @@ CaseStatus read_case_status(const CampaignLayout& layout, const CampaignCase& c)
   const json manifest = io::Manifest::read(dir);
   const json inputs = manifest.value("inputs", json());
   if (inputs != c.scene)
-    throw io::ConfigError(dir, "", "holds a run of case '" + c.id + "' with other inputs (first difference: " +
-                                       first_difference(inputs, c.scene) +
+    throw io::ConfigError(dir, "", "holds a run of case '" + c.id + "' with other inputs (they differ at " +
+                                       io::differing_paths_text(inputs, c.scene) +
                                        "): the campaign changed since; use another --out, or delete this folder to run "
                                        "the case again");
   s.detail = manifest.value("status", "");
@@ -56,6 +37,15 @@ CaseStatus read_case_status(const CampaignLayout& layout, const CampaignCase& c)
     s.state = CaseState::failed;
   } else {
     s.state = SceneRun::has_checkpoint(dir) ? CaseState::resumable : CaseState::restartable;
+    if (s.state == CaseState::resumable) {
+      // A damaged checkpoint cannot be continued: the case starts again rather than failing.
+      try {
+        SceneRun::check_checkpoint(dir, &c.scene);
+      } catch (const io::ConfigError& e) {
+        s.state = CaseState::restartable;
+        s.detail = e.reason();
+      }
+    }
   }
   return s;
 }

@@ -5,10 +5,11 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <stdexcept>
 #include <sys/wait.h>
 #include <thread>
+#include <unistd.h>
 
 extern char** environ;
 
@@ -30,28 +31,31 @@ void CaseProcesses::start(const std::string& id, const std::string& program, con
   for (auto& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
 
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  // Own process group; SIGINT and SIGTERM at their defaults and unblocked, even if the sweep was
-  // started with them ignored (a background job), so that the case's own handlers take them.
-  sigset_t defaults, none;
-  sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
-  sigaddset(&defaults, SIGTERM);
-  sigemptyset(&none);
-  posix_spawnattr_setpgroup(&attributes, 0);
-  posix_spawnattr_setsigdefault(&attributes, &defaults);
-  posix_spawnattr_setsigmask(&attributes, &none);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
-  pid_t pid = 0;
-  const int error = posix_spawn(&pid, program.c_str(), &files, &attributes, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  posix_spawnattr_destroy(&attributes);
-  if (error != 0) throw std::runtime_error("cannot start " + program + " for case " + id + ": " + std::strerror(error));
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("cannot start " + program + " for case " + id + ": " + std::strerror(errno));
+  if (pid == 0) {
+    // The child: only async-signal-safe calls until exec. Its own process group; SIGINT and SIGTERM at
+    // their defaults and unblocked, even if the sweep was started with them ignored (a background
+    // job), so that the case's own handlers take them.
+    ::setpgid(0, 0);
+    // A case ends with its sweep: when the sweep dies, even by SIGKILL, the case gets SIGTERM,
+    // checkpoints and stops, so a sweep started again resumes it and no orphan runs beside it.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);  // the sweep died before prctl took effect
+    ::signal(SIGINT, SIG_DFL);
+    ::signal(SIGTERM, SIG_DFL);
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    const int log = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (log < 0) ::_exit(126);
+    ::dup2(log, STDOUT_FILENO);
+    ::dup2(log, STDERR_FILENO);
+    if (log > STDERR_FILENO) ::close(log);
+    ::execve(program.c_str(), argv.data(), environ);
+    ::_exit(127);  // exec failed: the case fails with exit 127
+  }
   children_.push_back({id, pid, now()});
 }
 

@@ -17,6 +17,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sys/file.h>
 #include <thread>
 #include <unistd.h>
@@ -40,20 +41,27 @@ const char* state_name(CaseState s) {
 
 // One sweep per folder at a time: two would start the same cases twice. The lock's descriptor is
 // inherited by the cases on purpose (no O_CLOEXEC), so that a sweep killed outright keeps the folder
-// locked until its orphaned cases have ended.
-class FolderLock {
+// locked until its cases have ended; they end soon, since a case gets SIGTERM when its sweep dies
+// (case_processes.cpp) and stops at a checkpoint. A sweep started again meanwhile waits for that.
+class SweepLock {
  public:
-  explicit FolderLock(const std::string& root) {
+  explicit SweepLock(const std::string& root) {
     const std::string path = root + "/.sweep.lock";
     fd_ = ::open(path.c_str(), O_CREAT | O_RDWR, 0644);
-    if (fd_ < 0 || ::flock(fd_, LOCK_EX | LOCK_NB) != 0)
-      throw io::ConfigError(root, "", "another sweep is running in this folder (it holds " + path + ")");
+    if (fd_ < 0) throw io::ConfigError(root, "", "cannot open " + path);
+    constexpr int kWaitSeconds = 120;
+    for (int waited = 0; ::flock(fd_, LOCK_EX | LOCK_NB) != 0; ++waited) {
+      if (waited == 0) spdlog::info("sweep: {} is held, by the cases of a sweep that is stopping or by another sweep; waiting", path);
+      if (waited == kWaitSeconds)
+        throw io::ConfigError(root, "", "another sweep is running in this folder (it holds " + path + ")");
+      std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
   }
-  ~FolderLock() {
+  ~SweepLock() {
     if (fd_ >= 0) ::close(fd_);
   }
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
+  SweepLock(const SweepLock&) = delete;
+  SweepLock& operator=(const SweepLock&) = delete;
 
  private:
   int fd_ = -1;
@@ -87,6 +95,10 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
   const int jobs = std::max(1, o.jobs);
   const int threads = o.threads > 0 ? o.threads : std::max(1, hardware / jobs);
 
+  // Taken before the cases' states are read, when the folder exists: a killed sweep's cases may still
+  // be writing their last checkpoint or finishing (dry runs read without it: they write nothing).
+  std::optional<SweepLock> lock;
+  if (!o.dry_run && fs::is_directory(root)) lock.emplace(root);
   std::vector<CaseStatus> statuses;
   std::vector<std::string> states;
   std::vector<bool> to_run;
@@ -119,7 +131,7 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
   }
 
   fs::create_directories(root);
-  const FolderLock lock(root);
+  if (!lock) lock.emplace(root);
   write_scenes(campaign, layout);
   json manifest = campaign_manifest(campaign, layout);
   manifest["estimate"] = {{"particle_steps", cost.particle_steps},

@@ -126,8 +126,12 @@ class CouetteScenario : public ChapterScene {
       if (wedge_ < 2.0 * M_PI - 1e-12 && fill_inner_ * wedge_ < 3.0)
         c.error(key, "is too close to the axis for the wedge: the arc there, r times the angle, must be at least 3 d");
     }
-    profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(0.0));
-    history_ = std::make_unique<CouetteVelocityProfiles>(history_settings(0.0));
+    try {
+      profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(0.0));
+      history_ = std::make_unique<CouetteVelocityProfiles>(history_settings(0.0));
+    } catch (const std::invalid_argument& e) {
+      c.error("measure", e.what());
+    }
   }
 
  protected:

@@ -1,6 +1,9 @@
 #include "scenarios/run/scene_run.hpp"
 
-#include "io/atomic_file.hpp"
+#include "io/config_error.hpp"
+#include "io/framed_file.hpp"
+#include "io/json_path.hpp"
+#include "measure/profile_serialization.hpp"
 #include "scenarios/progress.hpp"
 #include "scenarios/run/interrupt.hpp"
 
@@ -9,18 +12,24 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 namespace sfrdem::scenarios {
 
 namespace {
-constexpr char kMagic[8] = {'S', 'F', 'R', 'D', 'E', 'M', 'C', 'K'};
-}
+// Version 1: the framed file (tag, version, length, payload, CRC-32) of io/framed_file.hpp.
+constexpr io::FrameKind kCheckpoint{"SFRDEMCK", 1, "checkpoint"};
 
-SceneRun::SceneRun(Simulation& simulation, std::string output_dir, double checkpoint_every_tau, SaveState save_scene,
-                   double stop_at)
+std::string checkpoint_file(const std::string& output_dir) {
+  return (std::filesystem::path(output_dir) / "checkpoint.bin").string();
+}
+}  // namespace
+
+SceneRun::SceneRun(Simulation& simulation, std::string output_dir, nlohmann::json inputs, double checkpoint_every_tau,
+                   SaveState save_scene, double stop_at)
     : simulation_(simulation),
       output_dir_(std::move(output_dir)),
+      inputs_(std::move(inputs)),
       checkpoint_every_(checkpoint_every_tau),
       save_scene_(std::move(save_scene)),
       stop_at_(stop_at) {
@@ -28,36 +37,64 @@ SceneRun::SceneRun(Simulation& simulation, std::string output_dir, double checkp
                                            : INFINITY;
 }
 
-std::string SceneRun::checkpoint_path() const { return (std::filesystem::path(output_dir_) / "checkpoint.bin").string(); }
+std::string SceneRun::checkpoint_path() const { return checkpoint_file(output_dir_); }
 
 bool SceneRun::has_checkpoint(const std::string& output_dir) {
-  return std::filesystem::exists(std::filesystem::path(output_dir) / "checkpoint.bin");
+  return std::filesystem::exists(checkpoint_file(output_dir));
 }
 
 void SceneRun::checkpoint() {
-  io::write_atomically(
-      checkpoint_path(),
-      [&](std::ostream& out) {
-        out.write(kMagic, sizeof kMagic);
-        simulation_.save_state(out);
-        save_scene_(out);
-      },
-      /*binary=*/true);
+  // The inputs first, so that a checkpoint is never continued under other ones.
+  std::ostringstream payload;
+  const std::string inputs = inputs_.dump();
+  binary::put_u64(payload, inputs.size());
+  payload << inputs;
+  simulation_.save_state(payload);
+  save_scene_(payload);
+  if (!payload) throw std::runtime_error(checkpoint_path() + ": could not assemble the checkpoint");
+  io::write_framed(checkpoint_path(), kCheckpoint, std::move(payload).str());
 }
 
-void SceneRun::restore(const std::string& output_dir, Simulation& simulation, const LoadState& load_scene) {
-  const std::string path = (std::filesystem::path(output_dir) / "checkpoint.bin").string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the checkpoint");
-  char magic[sizeof kMagic];
-  in.read(magic, sizeof magic);
-  if (!in || !std::equal(magic, magic + sizeof magic, kMagic)) throw std::runtime_error(path + ": not an sfrdem checkpoint");
+namespace {
+// The checkpoint's state, positioned after its inputs, once they are found equal to `inputs`.
+std::istringstream open_checkpoint(const std::string& path, const nlohmann::json* inputs) {
+  std::string payload = io::read_framed(path, kCheckpoint);
+  const std::size_t size = payload.size();
+  std::istringstream in(std::move(payload));
+  nlohmann::json written;
+  try {
+    const std::uint64_t length = binary::Reader(in, path).u64();
+    if (length > size) throw std::runtime_error("its inputs' length exceeds the file");
+    std::string text(static_cast<std::size_t>(length), '\0');
+    in.read(text.data(), static_cast<std::streamsize>(length));
+    written = nlohmann::json::parse(text);
+  } catch (const std::exception& e) {
+    throw io::ConfigError(path, "", std::string("does not hold the inputs it was written for: ") + e.what());
+  }
+  if (inputs && written != *inputs)
+    throw io::ConfigError(path, "", "was written for other inputs (they differ at " +
+                                        io::differing_paths_text(written, *inputs) + ")");
+  return in;
+}
+}  // namespace
+
+void SceneRun::check_checkpoint(const std::string& output_dir, const nlohmann::json* inputs) {
+  open_checkpoint(checkpoint_file(output_dir), inputs);
+}
+
+void SceneRun::restore(const std::string& output_dir, Simulation& simulation, const LoadState& load_scene,
+                       const nlohmann::json& inputs) {
+  const std::string path = checkpoint_file(output_dir);
+  std::istringstream in = open_checkpoint(path, &inputs);
   try {
     simulation.load_state(in);
     load_scene(in);
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    // A whole file whose contents do not fit this scene: written by another build or another scene.
+    throw io::ConfigError(path, "", std::string("does not fit this scene: ") + e.what());
   }
+  if (in.peek() != std::char_traits<char>::eof())
+    throw io::ConfigError(path, "", "does not fit this scene: bytes are left over after its state");
 }
 
 std::uint64_t SceneRun::steps_clear_of(const Simulation& simulation, double t_due) {

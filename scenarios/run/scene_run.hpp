@@ -4,6 +4,8 @@
 // (phase, clocks, random generators, accumulators), so a resumed run continues bit for bit.
 #include "engine/simulation.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -16,8 +18,10 @@ class SceneRun {
   using SaveState = std::function<void(std::ostream&)>;
   using LoadState = std::function<void(std::istream&)>;
 
-  SceneRun(Simulation& simulation, std::string output_dir, double checkpoint_every_tau, SaveState save_scene,
-           double stop_at = INFINITY);
+  // `inputs` (the scene's resolved configuration) are written into every checkpoint, and a checkpoint
+  // is continued only under the same inputs.
+  SceneRun(Simulation& simulation, std::string output_dir, nlohmann::json inputs, double checkpoint_every_tau,
+           SaveState save_scene, double stop_at = INFINITY);
 
   // Steps until `finished()` holds (checked after each step) or the clock reaches t_end, calling
   // `each_step` after every step. Checkpoints every checkpoint_every_tau of simulated time; when a
@@ -36,12 +40,19 @@ class SceneRun {
 
   std::string checkpoint_path() const;
   static bool has_checkpoint(const std::string& output_dir);
-  // Restores the engine state and then the scene's (in that order) from output_dir's checkpoint.
-  static void restore(const std::string& output_dir, Simulation& simulation, const LoadState& load_scene);
+  // Throws io::ConfigError naming the file when output_dir's checkpoint is missing, truncated, damaged
+  // or of another format, or (given `inputs`) was written for other inputs, naming the keys that
+  // differ: `--resume` calls it before it touches the results folder.
+  static void check_checkpoint(const std::string& output_dir, const nlohmann::json* inputs = nullptr);
+  // Restores the engine state and then the scene's (in that order) from output_dir's checkpoint;
+  // io::ConfigError when the file is damaged or does not fit the scene.
+  static void restore(const std::string& output_dir, Simulation& simulation, const LoadState& load_scene,
+                      const nlohmann::json& inputs);
 
  private:
   Simulation& simulation_;
   std::string output_dir_;
+  nlohmann::json inputs_;
   double checkpoint_every_;
   SaveState save_scene_;
   double next_checkpoint_;

@@ -84,10 +84,18 @@ class SiloScenario : public ChapterScene {
     if (c.number("packing.pour.z_hi") <= c.number("packing.pour.z_lo"))
       c.error("packing.pour.z_hi", "must be above packing.pour.z_lo");
     std::set<double> h;
-    for (double z : c.numbers("measure.heights")) h.insert(z);
-    for (double z : c.numbers("measure.width_heights")) h.insert(z);
+    for (const char* key : {"measure.heights", "measure.width_heights"})
+      for (double z : c.numbers(key)) {
+        // A slice |z - z0| < d/2 must be wider than zero in floating point.
+        if (!(z + 0.5 > z - 0.5)) c.error(key, "height " + std::to_string(z) + " d is too large to hold a slice of 1 d");
+        h.insert(z);
+      }
     heights_.assign(h.begin(), h.end());
-    profiles_ = std::make_unique<SiloVelocityProfiles>(profile_settings(0.0));
+    try {
+      profiles_ = std::make_unique<SiloVelocityProfiles>(profile_settings(0.0));
+    } catch (const std::invalid_argument& e) {
+      c.error("measure", e.what());
+    }
   }
 
  protected:

@@ -1,5 +1,6 @@
 // Snapshot files: an exact round trip, the frame of a live simulation, and a clear error naming the
 // file for every way a file can be wrong.
+#include "io/config_error.hpp"
 #include "io/snapshot_file.hpp"
 
 #include "../engine/test_support.hpp"
@@ -84,12 +85,13 @@ void write_bytes(const std::string& path, const std::string& bytes) {
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
-// The reader must throw a runtime_error whose message names the file and says `reason`.
+// The reader must refuse the file as bad input (io::ConfigError: exit status 2) with a message that
+// names the file and says `reason`.
 void expect_read_error(const std::string& path, const std::string& reason) {
   try {
     read_snapshot(path);
     ADD_FAILURE() << path << " was read without error; expected: " << reason;
-  } catch (const std::runtime_error& e) {
+  } catch (const io::ConfigError& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find(path), std::string::npos) << message;
     EXPECT_NE(message.find(reason), std::string::npos) << message;

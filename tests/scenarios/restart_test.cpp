@@ -40,12 +40,18 @@ TEST(Restart, StoppedDuringThePackingResumesIdentically) {
   scene["measure"]["window_start"] = 1;
   scene["measure"]["window_end"] = 3;
   const auto whole = run_scene(scene, fresh_folder("restart-silo-whole"));
-  const std::string split = fresh_folder("restart-silo-split");
-  EXPECT_THROW(run_scene(scene, split, 4.0), scenarios::Interrupted);  // still falling
-  run_scene(scene, split, INFINITY, true);
-  for (const std::string& file :
-       std::vector<std::string>{"profiles.csv", "width.csv", "flow_rate.csv", "thermo.csv", last_snapshot(whole.dir)})
-    EXPECT_TRUE(read_text(whole.dir + "/" + file) == read_text(split + "/" + file)) << file;
+  const double settled = whole.manifest["results"]["packing"]["settled_at"];
+  // Once while the fill still falls, once while the drag settles it: the settling test reads the last
+  // step's kinetic energy, which a resumed run must have before its first step (a kill -9 test found
+  // it missing: the resumed packing counted as settled at once).
+  for (const double stop : {4.0, settled - 0.1}) {
+    const std::string split = fresh_folder("restart-silo-split");
+    EXPECT_THROW(run_scene(scene, split, stop), scenarios::Interrupted);
+    run_scene(scene, split, INFINITY, true);
+    for (const std::string& file :
+         std::vector<std::string>{"profiles.csv", "width.csv", "flow_rate.csv", "thermo.csv", last_snapshot(whole.dir)})
+      EXPECT_TRUE(read_text(whole.dir + "/" + file) == read_text(split + "/" + file)) << file << " (stopped at " << stop << ")";
+  }
 }
 
 }  // namespace

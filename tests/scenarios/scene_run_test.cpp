@@ -61,7 +61,8 @@ TEST(SceneRun, QuietStepsActAtTheStepsAndBitsOfSingleSteps) {
   auto run = [&](bool quiet) {
     Outcome o{{}, 0, falling_row()};
     double next = kEvery;
-    SceneRun scene(o.sim, fresh_folder(quiet ? "scene-run-quiet" : "scene-run-single"), 0.0, [](std::ostream&) {});
+    SceneRun scene(o.sim, fresh_folder(quiet ? "scene-run-quiet" : "scene-run-single"), nlohmann::json::object(), 0.0,
+                   [](std::ostream&) {});
     auto each_step = [&] {
       ++o.looks;
       if (o.sim.time() >= next - 0.5 * o.sim.dt()) {
