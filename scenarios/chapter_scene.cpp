@@ -2,6 +2,8 @@
 
 #include "measure/profile_serialization.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checksum.hpp"
+#include "io/config.hpp"
 #include "io/lammps_files.hpp"
 #include "io/snapshot_file.hpp"
 #include "scenarios/packing/loose_fill.hpp"
@@ -14,6 +16,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 
 namespace sfrdem::scenarios {
 
@@ -105,10 +109,35 @@ void ChapterScene::measure_frames(const std::string& frames, double start, const
   measure_again("", results, manifest);
 }
 
+namespace {
+// A packing this program wrote (NAME.dump with NAME.json beside it) must have the size and CRC-32 its
+// NAME.json records; a dump from elsewhere is checked only by being read.
+void check_recorded_checksum(const io::Config& config, const std::string& dump) {
+  const fs::path record = fs::path(dump).replace_extension(".json");
+  if (!fs::exists(record)) return;
+  nlohmann::json info;
+  try {
+    info = io::read_json_file(record.string());
+  } catch (const std::exception& e) {
+    config.error("packing.file", std::string("its record ") + record.string() + " cannot be read: " + e.what());
+  }
+  if (!info.contains("dump_crc32") || !info.contains("dump_bytes")) return;
+  std::ifstream in(dump, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (bytes.size() != info["dump_bytes"].get<std::size_t>() ||
+      io::crc32_of(bytes.data(), bytes.size()) != info["dump_crc32"].get<std::uint32_t>())
+    config.error("packing.file", dump + " is damaged: its size or CRC-32 differs from what " + record.string() +
+                                     " records (" + std::to_string(bytes.size()) + " bytes, " +
+                                     info["dump_bytes"].dump() + " recorded)");
+}
+}  // namespace
+
 io::LammpsParticles ChapterScene::read_packing_file() const {
   if (config_.text("packing.file").empty()) config_.error("packing.file", "is required when packing.method is file");
+  const std::string file = path_relative_to(config_.file(), config_.text("packing.file"));
+  check_recorded_checksum(config_, file);
   try {
-    return io::read_lammps_dump(path_relative_to(config_.file(), config_.text("packing.file")));
+    return io::read_lammps_dump(file);
   } catch (const std::runtime_error& e) {
     config_.error("packing.file", e.what());
   }
@@ -240,11 +269,16 @@ void ChapterScene::make_packing(Simulation& sim, SceneRun& run) {
     if (config_.boolean("packing.save")) {
       const auto [lo, hi] = dump_box();
       const auto& b = sim.boundaries();
-      io::write_atomically((fs::path(output_dir_) / "packing.dump").string(), [&](std::ostream& o) {
-        io::write_lammps_dump(o, {static_cast<long long>(sim.step_count()), lo, hi, {b.periodic(0), b.periodic(1), b.periodic(2)}},
-                              sim.particles());
-      });
+      std::ostringstream dump;
+      io::write_lammps_dump(dump, {static_cast<long long>(sim.step_count()), lo, hi, {b.periodic(0), b.periodic(1), b.periodic(2)}},
+                            sim.particles());
+      const std::string text = std::move(dump).str();
+      io::write_atomically((fs::path(output_dir_) / "packing.dump").string(), [&](std::ostream& o) { o << text; });
+      // The dump stays a plain LAMMPS dump (OVITO and LAMMPS read it); its size and CRC-32 are kept
+      // beside it, so that a case reading it later finds a damaged one.
       const nlohmann::json info = {{"scenario", name_},
+                                   {"dump_bytes", text.size()},
+                                   {"dump_crc32", io::crc32_of(text.data(), text.size())},
                                    {"method", method},
                                    {"particles", packing_stats_.particles},
                                    {"bed_height", packing_stats_.bed_height},
