@@ -51,6 +51,7 @@ bool is_temporary(const fs::path& p) { return p.filename().string().find(".tmp."
 
 // What must hold after any kill: no file the run will trust is partial.
 void expect_only_whole_files(const fs::path& dir, const std::string& when) {
+  if (!fs::exists(dir)) return;  // killed before it made its folder
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (!e.is_regular_file() || is_temporary(e.path())) continue;
     const fs::path& p = e.path();
@@ -68,6 +69,7 @@ void expect_only_whole_files(const fs::path& dir, const std::string& when) {
 
 std::size_t temporaries_under(const fs::path& dir) {
   std::size_t n = 0;
+  if (!fs::exists(dir)) return n;
   for (const auto& e : fs::recursive_directory_iterator(dir)) n += is_temporary(e.path()) ? 1 : 0;
   return n;
 }
