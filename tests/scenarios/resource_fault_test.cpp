@@ -20,8 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Runs the program with files limited to `max_bytes` each; its exit status and output.
-ProgramResult run_with_file_limit(const std::vector<std::string>& args, rlim_t max_bytes, const std::string& log) {
+// Runs the program with files limited to `max_bytes` each, its output in `log`; its exit status.
+// (campaign_support.hpp's start_program cannot set a resource limit on the child.)
+int run_with_file_limit(const std::vector<std::string>& args, rlim_t max_bytes, const std::string& log) {
   std::vector<std::string> words{SFRDEM_BINARY};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -39,7 +40,7 @@ ProgramResult run_with_file_limit(const std::vector<std::string>& args, rlim_t m
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
-  return {wait_for_exit(pid), ""};
+  return wait_for_exit(pid);
 }
 
 TEST(ResourceFaults, AFullDiskStopsTheRunAndKeepsItsLastGoodCheckpoint) {
@@ -54,10 +55,10 @@ TEST(ResourceFaults, AFullDiskStopsTheRunAndKeepsItsLastGoodCheckpoint) {
   ASSERT_GT(last, first + 100) << "the checkpoint does not grow: this test needs another way to fill the disk";
 
   const std::string dir = root + "/full", log = root + "/full.log";
-  const auto r = run_with_file_limit({"run", scene, "--out", dir}, (first + last) / 2, log);
+  const int status = run_with_file_limit({"run", scene, "--out", dir}, (first + last) / 2, log);
   const std::string said = read_text(log);
-  EXPECT_NE(r.exit_code, 0) << said;
-  EXPECT_NE(r.exit_code, 130) << said;
+  EXPECT_NE(status, 0) << said;
+  EXPECT_NE(status, 130) << said;
   EXPECT_NE(said.find("checkpoint.bin"), std::string::npos) << said;
   EXPECT_NE(said.find("File too large"), std::string::npos) << "the cause is named: " << said;
   // The last good checkpoint is whole, no partial file is left, and the manifest says what happened.
