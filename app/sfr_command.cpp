@@ -63,7 +63,7 @@ void add_model_options(CLI::App& command, ModelArguments& a) {
   command.add_option("--phi", a.phi_deg, "internal friction angle phi in degrees, in (0, 90)")->capture_default_str();
   command.add_option("--Ls", a.Ls, "spot size Ls in d (> 0); D2 = Ls^2/2dt, |D1| = Ls/dt")->capture_default_str();
   command.add_option("--drift-rule", a.drift_rule,
-                     "drift direction rule: " + sfr::allowed_values<sfr::DriftRule>() + " (provisional, sfr.md S1)")
+                     "drift direction rule: " + sfr::allowed_values<sfr::DriftRule>() + " (provisional, docs/physics/sfr.md S1)")
       ->capture_default_str();
   command.add_option("--imbalance-force", a.imbalance_force,
                      "spot imbalance force: " + sfr::allowed_values<sfr::ImbalanceForce>() +

@@ -1,6 +1,6 @@
 #pragma once
 // Periodic boundaries: Cartesian periodic axes, and the rotationally periodic wedge of an annulus
-// (physics/dem.md §6.4). No ghost particles are stored: a pair across a boundary is a neighbour-list
+// (docs/physics/dem.md §6.4). No ghost particles are stored: a pair across a boundary is a neighbour-list
 // entry whose partner is seen through an image transform x' = R x + t, fixed between rebuilds.
 // Particles are brought back into the primary domain only at neighbour rebuilds.
 #include "engine/vec3.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// One frictional contact, step by step as physics/dem.md §2.2-2.4 (and LAMMPS's granular pair
+// One frictional contact, step by step as docs/physics/dem.md §2.2-2.4 (and LAMMPS's granular pair
 // styles) define it. Used for particle pairs and for walls (a wall is a partner of infinite radius
 // and mass), so the two can never drift apart. Written in plain scalars: this is the hottest code of
 // the engine, and explicit arithmetic keeps every value in a register.

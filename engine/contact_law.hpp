@@ -41,7 +41,7 @@ inline double HertzHistoryLaw::force_factor(double overlap, double hertz_radius)
 
 // Silbert's normalisation multiplies the Hertz terms by sqrt(overlap / d) with d the unit diameter,
 // which for equal unit spheres is 2x (pairs) and sqrt(2)x (flat walls) the LAMMPS factor
-// (physics/dem.md §2.5). Converting keeps the physics of a monodisperse packing identical and
+// (docs/physics/dem.md §2.5). Converting keeps the physics of a monodisperse packing identical and
 // extends it to polydisperse ones the way LAMMPS does.
 ContactCoefficients hertz_from_silbert(const ContactCoefficients& silbert, double reference_hertz_radius);
 
@@ -49,7 +49,7 @@ ContactCoefficients hertz_from_silbert(const ContactCoefficients& silbert, doubl
 inline constexpr double kPairReferenceHertzRadius = 0.25;
 inline constexpr double kWallReferenceHertzRadius = 0.5;
 
-// Derived time scales, used in diagnostics and the dt rule (physics/dem.md §2.7).
+// Derived time scales, used in diagnostics and the dt rule (docs/physics/dem.md §2.7).
 struct CollisionScales {
   double collision_time;     // duration of a binary collision at the reference impact speed
   double restitution;        // normal coefficient of restitution (Hooke: exact; Hertz: not computed, NaN)

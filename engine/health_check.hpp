@@ -2,7 +2,7 @@
 // A cheap check after every step: non-finite values, the largest overlap against a law-aware
 // threshold, speeds no packing can reach, and kinetic energy that runs away while nothing drives it.
 // A failing run stops with PhysicsFailure, whose message says where and how, and compares dt with
-// the collision time and the critical step of the law in use (physics/dem.md §2.7, §3).
+// the collision time and the critical step of the law in use (docs/physics/dem.md §2.7, §3).
 #include "engine/contact_law.hpp"
 #include "engine/vec3.hpp"
 
@@ -22,7 +22,7 @@ struct HealthLimits {
   double ke_floor_per_particle = 0.5; // ... once above this many m d^2/tau^2 per particle
 };
 
-// Default overlap limit by law: Hertz pour impacts legitimately reach 0.06-0.075 d (dem.md §3).
+// Default overlap limit by law: Hertz pour impacts legitimately reach 0.06-0.075 d (docs/physics/dem.md §3).
 double default_overlap_limit(ContactLawKind kind);
 
 class PhysicsFailure : public std::runtime_error {

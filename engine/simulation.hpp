@@ -1,6 +1,6 @@
 #pragma once
 // The DEM engine: particles, one contact law, walls, periodic boundaries, the frozen and driven
-// groups, and the time loop (velocity Verlet as LAMMPS fix nve/sphere, physics/dem.md §3).
+// groups, and the time loop (velocity Verlet as LAMMPS fix nve/sphere, docs/physics/dem.md §3).
 // A scenario builds a Simulation, then calls step() and reads the particles between steps.
 #include "engine/block_layout.hpp"
 #include "engine/boundaries.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Small fixed-size vectors for the engine. Eigen's fixed 3-vectors compile to plain scalar code,
-// carry no alignment requirement, and read like the formulas in physics/dem.md.
+// carry no alignment requirement, and read like the formulas in docs/physics/dem.md.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 

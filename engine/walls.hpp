@@ -1,5 +1,5 @@
 #pragma once
-// Walls are contact partners of infinite radius and mass (physics/dem.md §2.6), each with its own
+// Walls are contact partners of infinite radius and mass (docs/physics/dem.md §2.6), each with its own
 // contact coefficients, its own tangential history per particle, and optional prescribed motion.
 #include "engine/contact_kernel.hpp"
 #include "engine/contact_law.hpp"

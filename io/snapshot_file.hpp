@@ -1,6 +1,6 @@
 #pragma once
 // Snapshot files: one frame of the particles in a compact, versioned, little-endian binary format,
-// for the displacement measurement of the velocity profiles (physics/dem.md §4.4, §5.4) and for
+// for the displacement measurement of the velocity profiles (docs/physics/dem.md §4.4, §5.4) and for
 // post-processing. Checkpoints (Simulation::save_state) hold far more; a snapshot holds what
 // the measurement needs, and optionally velocities.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Velocity profiles by the thesis's displacement method (physics/dem.md §4.4 silo, §5.4 Couette):
+// Velocity profiles by the thesis's displacement method (docs/physics/dem.md §4.4 silo, §5.4 Couette):
 // every particle present in two frames gives one sample, its displacement over the time between
 // them, placed at the midpoint. Frames come from snapshot files or from the live simulation
 // (capture_positions); the accumulators see only PositionFrames, so both routes give the same numbers.

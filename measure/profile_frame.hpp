@@ -1,5 +1,5 @@
 #pragma once
-// The input of the displacement measurement (physics/dem.md §4.4, §5.4): one frame of particle ids
+// The input of the displacement measurement (docs/physics/dem.md §4.4, §5.4): one frame of particle ids
 // and positions at a time, with the periodic images needed to unwrap a displacement. A frame is
 // captured from a live Simulation ("in situ") or read from a snapshot file; both carry the same
 // numbers, so the two routes give identical profiles.

@@ -1,5 +1,5 @@
 #pragma once
-// The SFR prediction for the annular Couette cell, end to end (sfr.md §5): stress, drift, spot density,
+// The SFR prediction for the annular Couette cell, end to end (docs/physics/sfr.md §5): stress, drift, spot density,
 // raw profile U(r), both wall hypotheses smoothed by the influence function, and the half-width fits.
 // This is what a DEM-SFR comparison calls.
 #include "sfr/drift.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Spot density, drift and raw particle velocity of the annular Couette cell (sfr.md §5.5, §5.6).
+// Spot density, drift and raw particle velocity of the annular Couette cell (docs/physics/sfr.md §5.5, §5.6).
 //
 // Both walls are impermeable and the problem is radially symmetric, so the radial spot flux vanishes
 // everywhere: (Ls/dt) d_r rho = (Ls^2/2dt) rho', hence

@@ -23,7 +23,7 @@ CouetteStress::CouetteStress(double phi, double r_in) : phi_(phi), s_(std::sin(p
     throw ParameterError("r_in", std::string("must be positive, got ") + format_number(r_in));
   }
   psi_wall_ = std::numbers::pi / 4.0 + phi / 2.0;
-  // tan psi*_w = (1+s)/cos phi and sin 2psi*_w = cos phi (sfr.md §5.4), written exactly.
+  // tan psi*_w = (1+s)/cos phi and sin 2psi*_w = cos phi (docs/physics/sfr.md §5.4), written exactly.
   log_g_wall_ = s_ * std::log((1.0 + s_) / std::cos(phi)) + std::log(std::cos(phi));
 }
 

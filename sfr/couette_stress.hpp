@@ -1,5 +1,5 @@
 #pragma once
-// Closed-form limit-state stress of the annular Couette cell (sfr.md §5.2-5.4, §7 option 1).
+// Closed-form limit-state stress of the annular Couette cell (docs/physics/sfr.md §5.2-5.4, §7 option 1).
 //
 // Plane strain, no gravity, radial symmetry: p = p(r), psi = theta + psi*(r) with psi* the angle of the
 // major principal stress from e_r. The inner wall (radius r_in) is fully rough and turns in +theta:

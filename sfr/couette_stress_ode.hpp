@@ -1,9 +1,9 @@
 #pragma once
-// The Couette stress by integrating its ODE (sfr.md §5.3) rather than by the closed form: the
+// The Couette stress by integrating its ODE (docs/physics/sfr.md §5.3) rather than by the closed form: the
 // independent cross-check of couette_stress.hpp.
 //
 // In r the system is singular at the fully rough wall (d psi*/dr is infinite there), so it is integrated
-// with psi* as the independent variable (sfr.md §7 option 2), which is regular:
+// with psi* as the independent variable (docs/physics/sfr.md §7 option 2), which is regular:
 //     dr/dpsi* = -r (s + cos 2psi*) / sin 2psi*,    d eta/dpsi* = 2 s / sin 2psi*,   eta = ln(p/p_in)
 // from (psi*_w, r_in, 0) downwards with adaptive Dormand-Prince 5(4). Values at a given r are found by
 // re-taking the single step that lands exactly on r, so they carry the integrator's own accuracy.

@@ -1,6 +1,6 @@
 #pragma once
 // The raw velocity u*_theta over the whole plane for spots that overlap the Couette walls, under the two
-// hypotheses of sfr.md §5.7 (formalised there; provisional, S3), and its smoothing u = w * u*.
+// hypotheses of docs/physics/sfr.md §5.7 (formalised there; provisional, S3), and its smoothing u = w * u*.
 // Velocities are normalised by the inner wall speed v_w = omega r_in; V is the rigid velocity of the
 // nearer wall (omega r' inside and next to the inner wall, 0 at the fixed outer wall).
 //   H1: u* = V wherever r' < r_in + R_o or r' > r_out - R_o (the wall interiors included); in between

@@ -8,10 +8,10 @@ Eigen::Vector2d imbalance_force(const Eigen::Vector2d& body_force, const Eigen::
                                 double phi, ImbalanceForce option) {
   switch (option) {
     case ImbalanceForce::deviatoric:
-      // F = delta_phi cot(phi) (f - grad p): the load the deviatoric stress carried (sfr.md §3.4 a).
+      // F = delta_phi cot(phi) (f - grad p): the load the deviatoric stress carried (docs/physics/sfr.md §3.4 a).
       return body_force - pressure_gradient;
     case ImbalanceForce::shear_traction: {
-      // Only the shear traction on the slip-line faces is released (sfr.md §3.4, alternative B).
+      // Only the shear traction on the slip-line faces is released (docs/physics/sfr.md §3.4, alternative B).
       const double c = std::cos(phi);
       return body_force - c * c * pressure_gradient;
     }
@@ -25,7 +25,7 @@ Eigen::Matrix2d displacement_operator(double psi, double phi, DriftRule rule) {
   const Eigen::Matrix2d n = orientation_tensor(psi);
   switch (rule) {
     case DriftRule::slip_projection:
-      // alpha alpha^T + beta beta^T = I + s N = sigma/p (sfr.md §2.3).
+      // alpha alpha^T + beta beta^T = I + s N = sigma/p (docs/physics/sfr.md §2.3).
       return identity + s * n;
     case DriftRule::principal_axis: {
       const Eigen::Vector2d major(std::cos(psi), std::sin(psi));

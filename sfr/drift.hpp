@@ -1,5 +1,5 @@
 #pragma once
-// Spot drift and diffusion from a limit-state stress (sfr.md §3.3, §3.4).
+// Spot drift and diffusion from a limit-state stress (docs/physics/sfr.md §3.3, §3.4).
 //
 //     |D1| = Ls/dt,   D2 = (Ls^2 / 2dt) I        (both exactly as in the thesis; do not "fix" the 1/2)
 //

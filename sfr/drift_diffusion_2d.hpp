@@ -1,5 +1,5 @@
 #pragma once
-// Steady spot drift-diffusion on a structured 2D grid, for any drift field (sfr.md §3.2, §7):
+// Steady spot drift-diffusion on a structured 2D grid, for any drift field (docs/physics/sfr.md §3.2, §7):
 //     div J = 0,   J = D1 rho - D grad rho
 // Finite volumes on a Cartesian (x, z) or polar (r, theta) tensor grid, with exponentially fitted
 // (Scharfetter-Gummel) face fluxes, exact for a uniform drift between two cell centres and stable at any

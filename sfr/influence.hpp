@@ -1,17 +1,17 @@
 #pragma once
-// The influence function w that spreads a spot's motion over the particles around it (sfr.md §3.5, S2):
+// The influence function w that spreads a spot's motion over the particles around it (docs/physics/sfr.md §3.5, S2):
 //     u(x) = Integral w(|x - x'|) u*(x') dA'
 // Gaussian (default): w = exp(-rho^2 / 2 sw^2) / (2 pi sw^2), the plain normalised Gaussian, evaluated
 // exactly (cutoff = infinity, the default). A finite cutoff truncates it at cutoff*sw and renormalises it
 // to unit mass, so that a uniform field is still left unchanged. The plain Gaussian is the default rather
-// than sfr.md's "truncated at 4 sw": the spec's own §5.7 values were computed with the untruncated kernel
-// and the truncation (a 3e-4 mass change) was only ever a numerical convenience.
+// than the truncation at 4 sw first proposed for it: the §5.7 values were computed with the untruncated
+// kernel, and the truncation (a 3e-4 mass change) was only ever a numerical convenience.
 // Disc: uniform over a disc of the given diameter.
 //
 // Three exact reductions are provided, one per use:
 //   * azimuthal_kernel(r, r'): for an axisymmetric azimuthal field u* = u*_theta(r') e_theta,
 //         u_theta(r) = Integral_0^inf K(r, r') u*_theta(r') dr'
-//     (for the plain Gaussian K = (r'/sw^2) exp(-(r-r')^2/2sw^2) I1e(r r'/sw^2), sfr.md §5.7);
+//     (for the plain Gaussian K = (r'/sw^2) exp(-(r-r')^2/2sw^2) I1e(r r'/sw^2), docs/physics/sfr.md §5.7);
 //   * fourier(kappa): the 2D Fourier transform, which multiplies each mode of the silo series;
 //   * x_variance(): the variance of one Cartesian component, which smoothing adds to a mean-square width.
 #include "sfr/options.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Mohr-Coulomb limit-state stress in Sokolovskii variables (sfr.md §2).
+// Mohr-Coulomb limit-state stress in Sokolovskii variables (docs/physics/sfr.md §2).
 //
 // Plane strain, compression-positive stress sigma (the thesis' Cauchy stress is T = -sigma):
 //     sigma = p [ I + sin(phi) N(psi) ],   N(psi) = [[cos 2psi, sin 2psi], [sin 2psi, -cos 2psi]]

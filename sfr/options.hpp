@@ -1,5 +1,5 @@
 #pragma once
-// The named model choices of the SFR module (sfr.md §3.4, §3.5, §5.7, §5.8, §8). Each is an enum with a
+// The named model choices of the SFR module (docs/physics/sfr.md §3.4, §3.5, §5.7, §5.8, §8). Each is an enum with a
 // canonical spelling, so that every result can record which choice produced it and a configuration can
 // select another one without code changes.
 #include <array>
@@ -9,7 +9,7 @@
 
 namespace sfr {
 
-// How the spot drift direction follows from the imbalance force F (sfr.md §3.4 b). Provisional (S1).
+// How the spot drift direction follows from the imbalance force F (docs/physics/sfr.md §3.4 b). Provisional (S1).
 enum class DriftRule {
   slip_projection,  // G = (F.a)a + (F.b)b = (sigma/p) F  (default)
   principal_axis,   // G = e1 (e1.F), e1 the major principal direction
@@ -17,31 +17,31 @@ enum class DriftRule {
   cross_paired,     // G = (F.b)a + (F.a)b: each slip direction weighted by the other's projection
 };
 
-// Which stress is released inside a spot when it fluidises (sfr.md §3.4 a).
+// Which stress is released inside a spot when it fluidises (docs/physics/sfr.md §3.4 a).
 enum class ImbalanceForce {
   deviatoric,     // F ~ f - grad p  (default)
   shear_traction, // F ~ f - cos^2(phi) grad p
 };
 
-// Shape of the influence function w that turns spot motion into particle motion (sfr.md §3.5, S2).
+// Shape of the influence function w that turns spot motion into particle motion (docs/physics/sfr.md §3.5, S2).
 enum class InfluenceKind {
   gaussian,  // normalised isotropic Gaussian of standard deviation sw, truncated at cutoff*sw (default)
   disc,      // uniform disc, diameter Ls by default
 };
 
-// What happens to spots that overlap a wall (sfr.md §5.7, S3).
+// What happens to spots that overlap a wall (docs/physics/sfr.md §5.7, S3).
 enum class WallHypothesis {
   H1,  // u* equals the wall velocity wherever a spot overlaps the wall (default for comparisons)
   H2,  // the wall interior is a bath of non-diffusing spots moving with the wall
 };
 
-// Which velocity a Couette half-width is fitted to (sfr.md §5.8, S4; dem.md §7 D9).
+// Which velocity a Couette half-width is fitted to (docs/physics/sfr.md §5.8, S4; docs/physics/dem.md §7 D9).
 enum class FitQuantity {
   linear,   // v_theta / v_w  (default)
   angular,  // omega / omega_w
 };
 
-// Which spot-density equation the silo solution solves (sfr.md §4.3).
+// Which spot-density equation the silo solution solves (docs/physics/sfr.md §4.3).
 enum class SiloEquation {
   full,       // d_z rho = (Ls/2)(rho_xx + rho_zz)  (default)
   parabolic,  // d_z rho = (Ls/2) rho_xx, the kinematic model

@@ -1,5 +1,5 @@
 #pragma once
-// Reductions of a velocity profile (SFR or DEM) to the numbers the thesis compares (sfr.md §4.5, §5.8):
+// Reductions of a velocity profile (SFR or DEM) to the numbers the thesis compares (docs/physics/sfr.md §4.5, §5.8):
 // the exponential half-width b, a Gaussian fit, the mean-square width, and a straight line (W^2 against
 // height). Every fit returns the window it used, how many points entered, its residual and, for the
 // half-width, which velocity it was fitted to.
@@ -41,7 +41,7 @@ struct HalfWidthFit {
   FitQuantity quantity = FitQuantity::linear;
 };
 
-// Least squares of ln v = a - (ln 2) r / b over the window (sfr.md §5.8, dem.md §7 D10). `holds` says
+// Least squares of ln v = a - (ln 2) r / b over the window (docs/physics/sfr.md §5.8, docs/physics/dem.md §7 D10). `holds` says
 // whether profile.value is the linear velocity v_theta or the angular velocity omega; `quantity` is what
 // to fit; they are converted with the position r (normalisation only moves the intercept).
 HalfWidthFit fit_half_width(const Profile& profile, FitWindow window, FitQuantity quantity,

@@ -75,7 +75,7 @@ SiloPrediction silo_prediction(const SiloParams& input) {
   out.params = resolve(input);
   const SiloParams& p = out.params;
 
-  // The spectral solution assumes the uniform vertical drift of sfr.md §4.2; confirm that the chosen rule
+  // The spectral solution assumes the uniform vertical drift of docs/physics/sfr.md §4.2; confirm that the chosen rule
   // gives it for this stress field (every rule of options.hpp does).
   const SiloStress stress(p.phi_deg * degree, p.free_surface_height);
   const DriftField drift(stress, {p.Ls, p.dt}, p.drift);

@@ -1,5 +1,5 @@
 #pragma once
-// The SFR prediction for the wide silo, end to end (sfr.md §4): stress, drift (checked to be uniform and
+// The SFR prediction for the wide silo, end to end (docs/physics/sfr.md §4): stress, drift (checked to be uniform and
 // vertical for the chosen rule), spot density, binned downward-velocity profiles at the requested heights
 // (raw and smoothed), their mean-square widths and the line W^2(z) = intercept + slope z.
 #include "sfr/drift.hpp"

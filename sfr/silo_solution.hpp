@@ -1,5 +1,5 @@
 #pragma once
-// Spot density and particle velocity in a wide silo (sfr.md §4.3-4.5, §7 "silo spectral solver").
+// Spot density and particle velocity in a wide silo (docs/physics/sfr.md §4.3-4.5, §7 "silo spectral solver").
 //
 // The drift is uniform and upward, D1 = (Ls/dt) e_z, so the steady spot density solves
 //     full:       d_z rho = (Ls/2) (rho_xx + rho_zz)
@@ -7,7 +7,7 @@
 // on -L < x < L, z > 0, with reflecting side walls (J_x = 0), a floor impermeable except at the orifice
 // |x| < a, where the upward spot flux J_z = q(x) is prescribed (uniform, unit total; a = 0 is a point
 // orifice), and a bounded solution above. Expanding in the wall modes cos(K_m x), K_m = m pi / L (the
-// symmetric half of cos(k (x+L)), k = n pi/2L: the image series of sfr.md §4.5 summed exactly), each mode
+// symmetric half of cos(k (x+L)), k = n pi/2L: the image series of docs/physics/sfr.md §4.5 summed exactly), each mode
 // decays as exp(lambda z) with
 //     full:      lambda = (1 - sqrt(1 + Ls^2 K^2)) / Ls      (the decaying root)
 //     parabolic: lambda = -(Ls/2) K^2
@@ -42,7 +42,7 @@ class SiloSpotSolution {
 
   // W^2(z) = Integral x^2 v dx / Integral v dx, exactly (from the modes).
   double mean_square_width(double z) const;
-  // The same after smoothing: W^2 + the kernel's x-variance (exact away from the side walls, sfr.md §4.5).
+  // The same after smoothing: W^2 + the kernel's x-variance (exact away from the side walls, docs/physics/sfr.md §4.5).
   double smoothed_mean_square_width(double z, const InfluenceFunction& influence) const;
   // dW^2/dz = Ls - 2 D L (rho(L) + rho(-L)) / Q: the exact slope including the side-wall term that makes
   // the identity W^2 = W^2(0) + Ls z hold only approximately in a finite silo.

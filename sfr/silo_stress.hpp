@@ -1,5 +1,5 @@
 #pragma once
-// Limit-state stress of a wide, flat-bottomed silo with smooth vertical walls (sfr.md §4.1, S5).
+// Limit-state stress of a wide, flat-bottomed silo with smooth vertical walls (docs/physics/sfr.md §4.1, S5).
 // Coordinates (x, z), z up, floor at z = 0, free surface at z = z_s; stress unit gamma*d with gamma the
 // bulk weight density (so gamma = 1 by default). Valid for z <= z_s.
 //     psi = pi/2,  p(z) = gamma (z_s - z) / (1 + sin phi)

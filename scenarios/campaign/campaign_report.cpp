@@ -81,7 +81,7 @@ void couette_cases(std::ostringstream& md, const json& results, const std::vecto
        << value(io::number_at(m, "/fit_window/0")) << " - " << value(io::number_at(m, "/fit_window/1")) << " | "
        << human_duration(io::number_at(m, "/cost/wall_seconds")) << " |\n";
   }
-  md << "\nb is the half-width of the fit ln(v/v_w) = a - (ln 2) r / b (dem.md D10) to the quantity each case names "
+  md << "\nb is the half-width of the fit ln(v/v_w) = a - (ln 2) r / b (docs/physics/dem.md D10) to the quantity each case names "
         "(sfr.fit_quantity: linear = v_theta/v_w, angular = omega/omega_w), DEM errors by the blocked jackknife over "
         "the window's time blocks (cases/<id>/comparison.json says whether it found its plateau); SFR with the case's "
         "Ls and phi (chosen, not fitted).\n\n";
@@ -146,7 +146,7 @@ void silo_table(std::ostringstream& md, const json& results, const std::vector<s
        << pm(io::number_at(m, "/flow_rate/rate"), io::number_at(m, "/flow_rate/uncertainty")) << " |\n";
   }
   md << "\nW^2(z) is the mean-square width of the downward-velocity profile at height z; the SFR predicts a line of "
-        "slope Ls (2b) whose intercept only the finite orifice shifts (dem.md §4.5).\n\n";
+        "slope Ls (2b) whose intercept only the finite orifice shifts (docs/physics/dem.md §4.5).\n\n";
 }
 
 void generic_table(std::ostringstream& md, const json& results, const std::vector<std::string>& varied) {

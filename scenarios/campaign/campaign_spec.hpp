@@ -1,6 +1,6 @@
 #pragma once
 // A campaign file as written: a name, a base scene and the parameter values of a study (a friction,
-// radius or shear-rate sweep of dem.md §5.3). This checks the file's own structure; whether the
+// radius or shear-rate sweep of docs/physics/dem.md §5.3). This checks the file's own structure; whether the
 // values suit the scene is checked by the expansion (campaign_expansion.hpp), before anything runs.
 //
 //   {"campaign": "friction-sweep", "description": "...",

@@ -1,6 +1,6 @@
 #pragma once
 // DEM against SFR for a Couette run, like for like: the SFR profile sampled at the DEM's bin
-// centres, fitted over the same window, to the same velocity quantity (dem.md D9, sfr.md S4).
+// centres, fitted over the same window, to the same velocity quantity (docs/physics/dem.md D9, docs/physics/sfr.md S4).
 #include "io/config.hpp"
 #include "measure/profile_uncertainty.hpp"
 #include "sfr/options.hpp"

@@ -11,8 +11,8 @@ io::Schema sfr_schema() {
   s.number("sfr.Ls", 4.0, "d", Range::positive(), "spot size (the thesis chose 4 d; it is not fitted)");
   s.number("sfr.phi", 25.0, "degrees", {0.0, 90.0, true, true}, "internal friction angle of the Mohr-Coulomb stress");
   s.text("sfr.drift_rule", "slip_projection", {"slip_projection", "principal_axis", "stress_squared", "cross_paired"},
-         "how the stress sets the spot drift (sfr.md 3.4; provisional)");
-  s.text("sfr.imbalance_force", "deviatoric", {"deviatoric", "shear_traction"}, "the spot's imbalance force (sfr.md 3.4)");
+         "how the stress sets the spot drift (docs/physics/sfr.md 3.4; provisional)");
+  s.text("sfr.imbalance_force", "deviatoric", {"deviatoric", "shear_traction"}, "the spot's imbalance force (docs/physics/sfr.md 3.4)");
   s.text("sfr.influence", "gaussian", {"gaussian", "disc"}, "influence function turning spot motion into particle motion");
   s.nullable_number("sfr.sw", "d", Range::positive(), "Gaussian influence width; null: Ls/4");
   s.text("sfr.wall", "H1", {"H1", "H2"}, "Couette wall hypothesis reported by default (both are computed)");

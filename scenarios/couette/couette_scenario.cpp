@@ -1,4 +1,4 @@
-// The annular Couette shear cell of the thesis (dem.md §5): a packing in a cylindrical container on a
+// The annular Couette shear cell of the thesis (docs/physics/dem.md §5): a packing in a cylindrical container on a
 // frictionless floor is carved into a driven band r_in - 4d < r < r_in rotating rigidly at omega, a
 // mobile gap, and a frozen rough layer r_out < r < r_out + 4d; the core is replaced by a static
 // cylindrical wall. Measures omega(r)/omega by the displacement method, in the thesis's slice and in
@@ -301,7 +301,7 @@ class CouetteScenario : public ChapterScene {
 
   nlohmann::json write_history(const std::string& dir) const;
 
-  // Groups are fixed once, by radius, at the start of shearing (dem.md §5.2, D6).
+  // Groups are fixed once, by radius, at the start of shearing (docs/physics/dem.md §5.2, D6).
   void carve(Simulation& sim) {
     auto& p = sim.particles();
     auto radius = [&](std::size_t i) { return std::hypot(p.x[i].x(), p.x[i].y()); };

@@ -2,7 +2,7 @@
 // The fast packing generator: random sequential addition of non-overlapping spheres into only the
 // region that will be kept, at a loose packing fraction, from the floor up to the height that holds
 // them all. Settling under gravity (by the scene) then compacts them to a dense packing in a few tau
-// instead of the thesis's 238 tau pour and 112-322 tau settle (dem.md §6.3 #4).
+// instead of the thesis's 238 tau pour and 112-322 tau settle (docs/physics/dem.md §6.3 #4).
 #include "engine/particle_store.hpp"
 #include "scenarios/packing/region.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// The thesis's pour (dem.md §4.2, §5.1): particles enter at rest at random non-overlapping positions
+// The thesis's pour (docs/physics/dem.md §4.2, §5.1): particles enter at rest at random non-overlapping positions
 // in a thin region near the top, at a steady rate, until all are in. Insertions happen at events
 // every `interval`; the cumulative number due at event k is rate * (k + 1) * interval.
 #include "engine/random.hpp"

@@ -1,4 +1,4 @@
-// The wide quasi-2D draining silo of the thesis (dem.md §4): walls at x = +-W, periodic y, a floor
+// The wide quasi-2D draining silo of the thesis (docs/physics/dem.md §4): walls at x = +-W, periodic y, a floor
 // with a slot orifice -a < x < a opened at t = 0; particles that leave are deleted. Measures the
 // downward-velocity profile v_z(x) at several heights by the displacement method (in situ, or from
 // the snapshot files), the mean-square width against height, and the flow rate.
@@ -44,7 +44,7 @@ io::Schema silo_schema() {
   s.number("particles.diameter", 1.0, "d", Range::positive(), "particle diameter");
   s.number("particles.density", 6.0 / M_PI, "m/d^3", Range::positive(), "solid density (6/pi: m = 1)");
   s.number("drain.friction", 0.3, "", Range::non_negative(),
-           "particle friction from the opening of the orifice on (contact.mu is used while filling; dem.md D4)");
+           "particle friction from the opening of the orifice on (contact.mu is used while filling; docs/physics/dem.md D4)");
   s.number("drain.duration", 200.0, "tau", Range::positive(), "drainage time after the orifice opens");
   s.number("drain.delete_below", -1.0, "d", Range::any(), "particles whose centre falls below this height are deleted");
   s.boolean("drain.reinsert", false,

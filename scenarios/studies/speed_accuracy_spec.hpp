@@ -13,7 +13,7 @@
 //    "full_variants": [...]}                       added by --full
 //
 // Besides scene keys, a variant may use two physical knobs:
-//   stiffness_scale s: springs s times softer with the restitution kept (dem.md §6.3 #6):
+//   stiffness_scale s: springs s times softer with the restitution kept (docs/physics/dem.md §6.3 #6):
 //     Hooke kn/s, kt/s, gamma/sqrt(s), dt*sqrt(s); Hertz kn/s, kt/s, gamma*s^(-3/5), dt*s^(2/5);
 //   dt_over_tc x: dt = x times the collision time of two particles meeting at 1 d/tau, for the
 //     variant's own law and coefficients (after any stiffness_scale).

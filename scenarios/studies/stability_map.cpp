@@ -21,7 +21,7 @@ const char* stability_test_name(StabilityTest test) {
 
 namespace {
 
-// The project's default coefficients (dem.md §7 D1) for either law, in the engine's normalisation.
+// The project's default coefficients (docs/physics/dem.md §7 D1) for either law, in the engine's normalisation.
 SimulationSettings default_settings(ContactLawKind law, Integrator integrator, int threads) {
   SimulationSettings s;
   s.law = law;
@@ -217,7 +217,7 @@ nlohmann::json dt_rule_from_map(const std::vector<StabilityPoint>& points) {
         if (!overlap_ref.count(p.test)) overlap_ref[p.test] = p.max_overlap, energy_ref[p.test] = p.energy_error;
         if (p.failed) failure = std::min(failure, p.dt_over_tc);
         // At rest: no more trembling than the finest step leaves (Hertz without tangential damping never
-        // quite stops, dem.md D2), and none at all to speak of (1e-8 m g d).
+        // quite stops, docs/physics/dem.md D2), and none at all to speak of (1e-8 m g d).
         const bool energy_ok = p.test == StabilityTest::packing_at_rest
                                    ? p.energy_error <= std::max(1e-8, 2.0 * energy_ref[p.test])
                                    : p.energy_error < 0.01;

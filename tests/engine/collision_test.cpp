@@ -1,4 +1,4 @@
-// Binary collisions against the analytic damped oscillator and against LAMMPS 20220106 (dem.md §2.7-2.8).
+// Binary collisions against the analytic damped oscillator and against LAMMPS 20220106 (docs/physics/dem.md §2.7-2.8).
 // Discrete time shifts e_n by O(dt/t_c) from the analytic value: 0.883 becomes 0.886 in LAMMPS.
 // Both engines run the same discrete algorithm, so we hold them to 1e-3 in e_n and one step in the
 // contact duration (the phase of the first overlapping step depends on the initial gap).
@@ -24,7 +24,7 @@ Collision pair_collision(const SimulationSettings& settings, double v_rel) {
 TEST(Collision, HookePairMatchesAnalyticAndLammps) {
   const auto settings = hooke_settings();
   const Collision c = pair_collision(settings, 2.0);
-  // Analytic (dem.md §2.7): t_c = pi / sqrt(kn/meff - gamma^2/4), e_n = exp(-gamma t_c / 2).
+  // Analytic (docs/physics/dem.md §2.7): t_c = pi / sqrt(kn/meff - gamma^2/4), e_n = exp(-gamma t_c / 2).
   const auto scales = collision_scales(ContactLawKind::hooke, settings.pair, 0.5, 0.25, 2.0);
   EXPECT_NEAR(scales.collision_time / settings.dt, 49.7, 0.05);
   EXPECT_NEAR(scales.restitution, 0.883, 0.0005);
@@ -69,19 +69,19 @@ TEST(Collision, HertzPairMatchesLammpsAtThreeSpeeds) {
     double v, e_n;
     int steps;
   };
-  // dem.md §2.8 test 4: gran/hertz/history 400000 NULL 100 NULL 0.5 0.
+  // docs/physics/dem.md §2.8 test 4: gran/hertz/history 400000 NULL 100 NULL 0.5 0.
   for (const Case k : {Case{1.0, 0.9753, 185}, Case{0.1, 0.9843, 294}, Case{0.01, 0.9901, 464}}) {
     const Collision c = pair_collision(settings, k.v);
     EXPECT_NEAR(c.restitution, k.e_n, 1e-3) << "v_rel = " << k.v;
     EXPECT_NEAR(c.contact_steps, k.steps, 2) << "v_rel = " << k.v;
-    // Undamped Hertz duration (dem.md §2.5) is an upper bound that damping shortens by a few per cent.
+    // Undamped Hertz duration (docs/physics/dem.md §2.5) is an upper bound that damping shortens by a few per cent.
     const auto scales = collision_scales(ContactLawKind::hertz, settings.pair, 0.5, 0.25, k.v);
     EXPECT_NEAR(c.contact_steps * settings.dt, scales.collision_time, 0.05 * scales.collision_time);
   }
 }
 
 TEST(Collision, HertzSpeedDependenceFollowsSilbertScaling) {
-  // e_n depends on the impact speed only through gamma_n (m/kn)^(3/5) v^(1/5) (dem.md §2.5): softening
+  // e_n depends on the impact speed only through gamma_n (m/kn)^(3/5) v^(1/5) (docs/physics/dem.md §2.5): softening
   // kn by s with gamma_n -> gamma_n s^(-3/5) keeps e_n at every speed.
   const auto base = hertz_settings();
   auto soft = base;

@@ -1,5 +1,5 @@
 #pragma once
-// Small scenes shared by the engine tests. Coefficients are those of physics/dem.md §2.8, where LAMMPS
+// Small scenes shared by the engine tests. Coefficients are those of docs/physics/dem.md §2.8, where LAMMPS
 // 20220106 measured the reference values.
 #include "engine/simulation.hpp"
 

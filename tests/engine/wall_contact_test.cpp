@@ -1,4 +1,4 @@
-// Sphere-wall contacts: rolling friction, static overlaps and the orifice rim (dem.md §2.6, §2.8).
+// Sphere-wall contacts: rolling friction, static overlaps and the orifice rim (docs/physics/dem.md §2.6, §2.8).
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -48,7 +48,7 @@ TEST(WallContact, RestingSphereOverlapsFloorByWeightOverStiffness) {
 }
 
 TEST(WallContact, RestingSphereHertzOverlap) {
-  // Silbert Hertz against a wall: m g = kn (delta/d)^(3/2) gives delta = 2.92e-4 d (dem.md §2.7).
+  // Silbert Hertz against a wall: m g = kn (delta/d)^(3/2) gives delta = 2.92e-4 d (docs/physics/dem.md §2.7).
   auto settings = hertz_settings();
   settings.gravity = Vec3(0, 0, -1);
   Simulation s(settings);
@@ -74,7 +74,7 @@ Wall slot_floor(const ContactCoefficients& c) {
 }
 
 TEST(WallContact, OrificeLetsCentredSphereThroughAndRimStopsOthers) {
-  // dem.md §2.8 test 7: dropped above x = 0 the sphere falls through; above x = -10 and x = 3.2 it bounces.
+  // docs/physics/dem.md §2.8 test 7: dropped above x = 0 the sphere falls through; above x = -10 and x = 3.2 it bounces.
   auto settings = hooke_settings();
   settings.gravity = Vec3(0, 0, -1);
   for (double x0 : {0.0, -10.0, 3.2}) {

@@ -1,4 +1,4 @@
-// The displacement method of physics/dem.md §4.4 and §5.4 on synthetic frames whose velocity field is
+// The displacement method of docs/physics/dem.md §4.4 and §5.4 on synthetic frames whose velocity field is
 // known exactly: the profiles must reproduce it to rounding, whatever boundaries the particles cross.
 #include "measure/displacement_profiles.hpp"
 
@@ -32,7 +32,7 @@ void add(PositionFrame& f, std::uint64_t id, const Vec3& x) {
 // ---------------------------------------------------------------------------------------------
 // Silo
 
-// The SFR's point-orifice profile v = exp(-x^2 / (4 b z)) / sqrt(4 pi b z) (sfr.md §4), scaled so that
+// The SFR's point-orifice profile v = exp(-x^2 / (4 b z)) / sqrt(4 pi b z) (docs/physics/sfr.md §4), scaled so that
 // particles stay inside their slice over one pair (|dz| = 2 v < 1).
 double gaussian_flow(double x, double z) {
   constexpr double b = 2.0;

@@ -13,7 +13,7 @@ namespace {
 
 TEST(FlowRateSeries, SteadyDischargeGivesItsRateAndNoSpread) {
   FlowRateSeries series;
-  // 90 particles per tau, recorded every 2 tau as a whole count (a Beverloo-sized silo, dem.md §4.3).
+  // 90 particles per tau, recorded every 2 tau as a whole count (a Beverloo-sized silo, docs/physics/dem.md §4.3).
   for (int k = 0; k <= 150; ++k) series.record(2.0 * k, static_cast<std::uint64_t>(180 * k));
   const FlowRate rate = series.rate(120.0, 200.0);
   EXPECT_DOUBLE_EQ(rate.rate, 90.0);

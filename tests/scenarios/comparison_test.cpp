@@ -149,7 +149,7 @@ TEST(SiloComparison, RecoversTheSfrWidthsFromANoisyCopy) {
   const auto c = scenarios::compare_silo(config, m, scratch("silo"));
   const double slope = c["dem"]["width2_slope"], slope_sfr = c["sfr"]["width2_slope"];
   EXPECT_NEAR(slope, slope_sfr, 4.0 * c["dem"]["width2_slope_uncertainty"].get<double>() + 1e-9);
-  EXPECT_NEAR(slope_sfr, 4.0, 0.05);  // Ls, as sfr.md 4.5 says (smoothing only moves the intercept)
+  EXPECT_NEAR(slope_sfr, 4.0, 0.05);  // Ls, as docs/physics/sfr.md 4.5 says (smoothing only moves the intercept)
   for (const auto& h : c["heights"]) {
     EXPECT_LT(h["profile_error"].get<double>(), 0.02) << h.dump();  // the 1 % noise, not a shape change
     EXPECT_NEAR(h["width2_dem"].get<double>(), h["width2_sfr"].get<double>(), 0.01 * h["width2_sfr"].get<double>());

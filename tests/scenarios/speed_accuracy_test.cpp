@@ -1,4 +1,4 @@
-// The speed-accuracy study: its knobs mean what dem.md §6.3 says (softer springs keep e_n and the
+// The speed-accuracy study: its knobs mean what docs/physics/dem.md §6.3 says (softer springs keep e_n and the
 // steps per collision; dt_over_tc is a fraction of the pair collision time), its judgement counts an
 // error only beyond the combined uncertainty, and a tiny study runs end to end, where a variant that
 // changes only how the profile is measured must agree with the reference exactly.
@@ -79,7 +79,7 @@ TEST(SpeedAccuracyKnobs, StepAsFractionOfTheCollisionTime) {
     EXPECT_NEAR(soft.number("time.dt"), 0.05 * scenarios::pair_collision_scales(soft).collision_time, 1e-15);
     EXPECT_GT(soft.number("time.dt"), 2.0 * knobs[0].value.get<double>());
   }
-  // Hooke at kn = 2e5, gamma_n = 50 (dem.md §2.7): t_c = 4.97e-3 tau.
+  // Hooke at kn = 2e5, gamma_n = 50 (docs/physics/dem.md §2.7): t_c = 4.97e-3 tau.
   EXPECT_NEAR(scenarios::pair_collision_scales(scene_config("hooke")).collision_time, 4.97e-3, 1e-5);
 }
 

@@ -1,5 +1,5 @@
-// The Couette prediction: raw profile U(r), half-widths, wall hypotheses (sfr.md §5.5-5.8, §6.2).
-// Reference values are matched to the digits sfr.md prints. The spot density is evaluated to ~1e-13
+// The Couette prediction: raw profile U(r), half-widths, wall hypotheses (docs/physics/sfr.md §5.5-5.8, §6.2).
+// Reference values are matched to the digits docs/physics/sfr.md prints. The spot density is evaluated to ~1e-13
 // (Chebyshev series at their rounding floor), so any mismatch is a modelling difference, not noise.
 #include "expect_digits.hpp"
 
@@ -82,7 +82,7 @@ TEST(CouetteSolution, ReproducesTheReferenceHalfWidths) {
 }
 
 TEST(CouetteSolution, HalfWidthIsNearTheDriftDiffusionLength) {
-  // sfr.md §5.6: b lies within a few per cent of Ls ln2 / 2 and grows slowly with phi.
+  // docs/physics/sfr.md §5.6: b lies within a few per cent of Ls ln2 / 2 and grows slowly with phi.
   double previous = 0.0;
   for (double phi : {20.0, 22.0, 24.0, 25.0, 26.0, 28.0, 30.0}) {
     const double b = raw_half_width(3.0, phi, 40, 60, sfr::FitQuantity::linear);
@@ -93,7 +93,7 @@ TEST(CouetteSolution, HalfWidthIsNearTheDriftDiffusionLength) {
 }
 
 TEST(CouetteSolution, AlternativeDriftRulesGiveTheQuotedRanges) {
-  // sfr.md §3.4: the ends of the half-width ranges over phi = 20..30 deg (Ls = 3 d), to the digits given.
+  // docs/physics/sfr.md §3.4: the ends of the half-width ranges over phi = 20..30 deg (Ls = 3 d), to the digits given.
   using sfr::DriftRule;
   const auto b = [](double phi, DriftRule rule) { return raw_half_width(3.0, phi, 40, 60, sfr::FitQuantity::linear, rule); };
   EXPECT_DIGITS(b(20, DriftRule::slip_projection), "1.019");
@@ -107,12 +107,12 @@ TEST(CouetteSolution, AlternativeDriftRulesGiveTheQuotedRanges) {
 }
 
 sfr::CouettePrediction illustration() {
-  // sfr.md §5.7: Ls = 4 d, phi = 25 deg, sw = 1 d, R_o = 2 d.
+  // docs/physics/sfr.md §5.7: Ls = 4 d, phi = 25 deg, sw = 1 d, R_o = 2 d.
   sfr::CouetteParams p;
   p.Ls = 4.0;
   p.influence.sw = 1.0;
   p.overlap = 2.0;
-  std::vector<double> radii;  // whole and half radii, where sfr.md prints the table
+  std::vector<double> radii;  // whole and half radii, where docs/physics/sfr.md prints the table
   for (int k = 1; k <= 38; ++k) radii.push_back(40.0 + 0.5 * k);
   return sfr::couette_prediction(p, radii);
 }
@@ -166,8 +166,8 @@ TEST(CouetteSolution, HypothesesAgreeInTheBulkUpToTheContinuityConstant) {
 }
 
 TEST(CouetteSolution, SmoothingChangesTheHalfWidthOnlySlightly) {
-  // sfr.md §6.2 sensitivity: with sw <= 1.5 d, H2 raises b by <= 0.5 % and H1 lowers it by "up to 1 %",
-  // because its outer layer sets u* = 0 beyond 58 d. How much H1 lowers b depends on how close the last
+  // docs/physics/sfr.md §6.2 sensitivity: with sw <= 1.5 d, H2 raises b by <= 0.5 % and H1 lowers it, because
+  // its outer layer sets u* = 0 beyond 58 d. How much H1 lowers b depends on how close the last
   // sample lies to 58 d: with the d/2 bin centres (last one 57.75 d) it is 1.0-1.3 %, the bound below;
   // with samples at r_in + k/2 and the open window (last one 57.5 d) it is under 0.9 %.
   for (double sw : {0.5, 1.0, 1.5}) {
@@ -203,7 +203,7 @@ TEST(CouetteSolution, PredictionRecordsItsOptionsAndDefaults) {
 }
 
 TEST(CouetteSolution, HalfWidthHardlyDependsOnTheSampling) {
-  // sfr.md §5.8: the raw-profile half-width does not depend on the sampling. Nodes r_in + k/2 over the
+  // docs/physics/sfr.md §5.8: the raw-profile half-width does not depend on the sampling. Nodes r_in + k/2 over the
   // closed window [45, 58] (27 points) against the default d/2 bin centres (26 points): the difference is
   // ~1e-4 d, below the printed digits.
   sfr::CouetteParams p;

@@ -1,4 +1,4 @@
-// The general finite-volume drift-diffusion solver (sfr.md §7) against the exact silo and Couette
+// The general finite-volume drift-diffusion solver (docs/physics/sfr.md §7) against the exact silo and Couette
 // solutions, with the observed order of convergence. Scharfetter-Gummel fluxes on smooth fields are
 // second order; the errors compared are ratios taken away from the rough wall, where the square-root
 // singularity of psi* would otherwise lower the order locally.

@@ -1,4 +1,4 @@
-// Spot drift and diffusion from the stress (sfr.md §3.3-3.4, §4.2, §5.5). The drift direction is algebra
+// Spot drift and diffusion from the stress (docs/physics/sfr.md §3.3-3.4, §4.2, §5.5). The drift direction is algebra
 // on O(1) quantities: tolerances are a few ulps unless a finite difference is involved.
 #include "expect_digits.hpp"
 
@@ -46,7 +46,7 @@ TEST(Drift, IsUniformlyUpwardInTheSiloForEveryRuleAndForce) {
 }
 
 TEST(Drift, DeviatoricImbalanceIsTheDivergenceOfTheDeviatoricStress) {
-  // F = f - grad p = div(sigma - p I): checked by differences on the Couette field (sfr.md §3.4 a).
+  // F = f - grad p = div(sigma - p I): checked by differences on the Couette field (docs/physics/sfr.md §3.4 a).
   const sfr::CouetteStressField field(sfr::CouetteStress(25.0 * degree, 40.0));
   for (double r : {41.0, 48.0, 57.0}) {
     const Eigen::Vector2d x(r * std::cos(0.4), r * std::sin(0.4));
@@ -115,7 +115,7 @@ TEST(Drift, PointsInwardAndAgainstTheWallInTheCouetteCell) {
           const Eigen::Vector2d d = drift.direction(x).direction;
           EXPECT_LT(d.dot(e_r), 0.0);      // inward
           EXPECT_LT(d.dot(e_theta), 0.0);  // against the wall's +theta motion
-          // tan(delta) = sigma_rt / sigma_rr (sfr.md §5.5), and the 1D solution sees the same drift.
+          // tan(delta) = sigma_rt / sigma_rr (docs/physics/sfr.md §5.5), and the 1D solution sees the same drift.
           const sfr::PolarStress s = stress.at(r);
           EXPECT_NEAR(std::atan2(-d.dot(e_theta), -d.dot(e_r)), std::atan(s.sigma_rt / s.sigma_rr), 1e-12);
           EXPECT_NEAR(density.tilt(r), std::atan(s.sigma_rt / s.sigma_rr), 1e-12);

@@ -1,4 +1,4 @@
-// The influence function and its exact reductions (sfr.md §3.5, §5.7, §7). Quadratures are of smooth
+// The influence function and its exact reductions (docs/physics/sfr.md §3.5, §5.7, §7). Quadratures are of smooth
 // integrands at 16-24 Gauss points per piece, accurate to ~1e-13; tolerances leave a factor 10-100.
 #include "sfr/bessel.hpp"
 #include "sfr/influence.hpp"

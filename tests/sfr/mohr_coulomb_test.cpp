@@ -1,4 +1,4 @@
-// Mohr-Coulomb limit-state stress in Sokolovskii variables (sfr.md §2). Everything here is algebra, so
+// Mohr-Coulomb limit-state stress in Sokolovskii variables (docs/physics/sfr.md §2). Everything here is algebra, so
 // the tolerances are a few ulps of the O(1) quantities involved.
 #include "sfr/mohr_coulomb.hpp"
 

@@ -1,4 +1,4 @@
-// The silo solution (sfr.md §4.3-4.5, §6.2). The spectral series are summed until exp(lambda z) < 1e-18,
+// The silo solution (docs/physics/sfr.md §4.3-4.5, §6.2). The spectral series are summed until exp(lambda z) < 1e-18,
 // so values carry rounding errors only (~1e-15); the tolerances below are set by the physics being
 // tested (e.g. the side-wall term, which the identities neglect).
 #include "expect_digits.hpp"

@@ -1,4 +1,4 @@
-// Limit-state stress fields of the two benchmarks (sfr.md §4.1, §5.2-5.4, §6.2, §7).
+// Limit-state stress fields of the two benchmarks (docs/physics/sfr.md §4.1, §5.2-5.4, §6.2, §7).
 //
 // Tolerances: the balance residual uses fourth-order differences with h = 1e-3 d, so its truncation
 // error is ~h^4 |sigma^(5)| (< 1e-10 even 0.2 d from the rough wall, where psi* ~ sqrt(r - r_in)) and its
@@ -61,7 +61,7 @@ TEST(CouetteStress, ReproducesTheReferenceValuesAtTwentyFiveDegrees) {
     EXPECT_DIGITS(stress.psi_star(row.r), row.psi);
     EXPECT_DIGITS(stress.pressure(row.r), row.pressure);
   }
-  // sfr.md §5.3 quotes two more digits at 50 d.
+  // docs/physics/sfr.md §5.3 quotes two more digits at 50 d.
   EXPECT_DIGITS(stress.psi_star(50.0), "0.5340275");
   EXPECT_DIGITS(stress.pressure(50.0), "0.6619424");
 }
