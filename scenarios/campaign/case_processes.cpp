@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <filesystem>
 #include <sys/prctl.h>
 #include <stdexcept>
 #include <sys/wait.h>
@@ -21,6 +22,17 @@ double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// A campaign runs for hours, and its user may rebuild sfrdem meanwhile: the cases still to start must
+// run the code the campaign started with, not turn into exit-127 failures (the file gone) or runs of
+// other code (the file replaced). When `program` is this very executable, the child therefore execs
+// /proc/self/exe, which names the running file itself, even deleted; argv[0] keeps the path.
+std::string executable_to_run(const std::string& program) {
+  std::error_code error;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
+  if (!error && (self == program || self == program + " (deleted)")) return "/proc/self/exe";
+  return program;
+}
+
 }  // namespace
 
 void CaseProcesses::start(const std::string& id, const std::string& program, const std::vector<std::string>& args,
@@ -31,6 +43,7 @@ void CaseProcesses::start(const std::string& id, const std::string& program, con
   for (auto& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
 
+  const std::string executable = executable_to_run(program);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("cannot start " + program + " for case " + id + ": " + std::strerror(errno));
@@ -53,7 +66,7 @@ void CaseProcesses::start(const std::string& id, const std::string& program, con
     ::dup2(log, STDOUT_FILENO);
     ::dup2(log, STDERR_FILENO);
     if (log > STDERR_FILENO) ::close(log);
-    ::execve(program.c_str(), argv.data(), environ);
+    ::execve(executable.c_str(), argv.data(), environ);
     ::_exit(127);  // exec failed: the case fails with exit 127
   }
   children_.push_back({id, pid, now()});

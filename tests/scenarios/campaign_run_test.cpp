@@ -1,7 +1,8 @@
 // A whole campaign through `sfrdem sweep`: two cases sharing one packing run, the sweep is interrupted
 // by SIGINT while the second runs (forwarded, so the case checkpoints), the same command resumes it
 // without touching the finished case, and campaign.json and report.md gather both. A failing case is
-// reported, blocks the case that needs its packing, and is not retried unless asked.
+// reported, blocks the case that needs its packing, and is not retried unless asked. A sweep whose
+// program file is replaced midway (a rebuild) runs its remaining cases with its own code.
 #include "campaign_support.hpp"
 
 #include <gtest/gtest.h>
@@ -114,6 +115,34 @@ TEST(CampaignEndToEnd, AFailedCaseIsReportedBlocksItsPackingUsersAndIsRetriedOnl
   EXPECT_EQ(third.exit_code, 3) << third.output;
   EXPECT_NE(third.output.find("starting case unstable"), std::string::npos) << third.output;
   EXPECT_EQ(third.output.find("starting case stable"), std::string::npos) << third.output;
+}
+
+TEST(CampaignEndToEnd, KeepsRunningItsOwnProgramWhenTheFileIsReplacedMidway) {
+  // A user rebuilds sfrdem while a campaign runs: the build replaces the file the sweep was started
+  // from. Here a copy of the program runs the sweep and, once the first case (long enough to be caught
+  // running) has started, is replaced by a script that fails; the second case must still run the
+  // sweep's own code and finish.
+  const std::string dir = fresh_folder("campaign-rebuilt");
+  const fs::path program = fs::path(dir) / "sfrdem";
+  fs::copy_file(SFRDEM_BINARY, program);
+  const json campaign = {{"campaign", "rebuilt"},
+                         {"base", quick_silo()},
+                         {"cases", json::parse(R"([{"name": "first", "seed": 1, "drain.duration": 20, "measure.window_end": 20},
+                             {"name": "second", "seed": 2}])")}};
+  const std::string file = write_json_file(dir, "rebuilt.json", campaign);
+  const std::string out = dir + "/results";
+  const pid_t sweep = start_program(program.string(), {"sweep", file, "--out", out, "--jobs", "1", "--threads", "1",
+                                                       "--throughput", "1e7"},
+                                    dir + "/sweep.log");
+  ASSERT_TRUE(wait_until([&] { return fs::exists(out + "/cases/first/manifest.json"); }, 120))
+      << read_text(dir + "/sweep.log");
+  fs::remove(program);  // as a linker does: the old file goes, a new one takes its name
+  std::ofstream(program) << "#!/bin/sh\necho 'a rebuilt program' >&2\nexit 99\n";
+  fs::permissions(program, fs::perms::owner_all);
+  EXPECT_EQ(wait_for_exit(sweep), 0) << read_text(dir + "/sweep.log");
+  const json m = read_json(out + "/campaign_manifest.json");
+  ASSERT_EQ(m["cases"].size(), 2u) << m.dump(2);
+  for (const auto& c : m["cases"]) EXPECT_EQ(c["status"], "finished") << c.dump();
 }
 
 }  // namespace
