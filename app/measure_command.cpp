@@ -31,7 +31,7 @@ void measure(const MeasureArguments& a) {
   inputs["measure"]["write_snapshots"] = true;
   scenarios::LoadedScene scene = scenarios::load_scene(inputs, a.scene);
   const std::string out = a.out.empty() ? (fs::path("results") / (fs::path(a.scene).stem().string() + "-measured")).string() : a.out;
-  io::prepare_results_folder(out, io::FolderMode::fresh, a.force);
+  const auto lock = io::prepare_locked_results_folder(out, a.force);
   scenarios::RunOptions options;
   options.output_dir = out;
   options.build = {SFRDEM_VERSION, SFRDEM_GIT_REVISION};

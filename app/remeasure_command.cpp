@@ -44,6 +44,9 @@ void remeasure(const RemeasureArguments& a) {
   const nlohmann::json run_manifest = io::Manifest::read(a.run);
   if (run_manifest.value("status", "") != "finished")
     throw io::ConfigError(a.run, "", "holds no finished run (status: " + run_manifest.value("status", "none") + ")");
+  if (const fs::path frames = fs::path(a.run) / "snapshots"; !fs::is_directory(frames) || fs::is_empty(frames))
+    throw io::ConfigError(a.run, "measure.write_snapshots",
+                          "the run kept no snapshots to measure again (it needed measure.write_snapshots: true)");
   nlohmann::json inputs = run_manifest.value("inputs", nlohmann::json::object());
   for (const auto& s : a.settings) apply_setting(inputs, s);
   inputs["measure"]["from"] = "snapshots";
@@ -52,7 +55,7 @@ void remeasure(const RemeasureArguments& a) {
   const std::string out = a.out.empty() ? (fs::path(a.run) / "remeasured").string() : a.out;
   if (fs::exists(out) && fs::equivalent(out, a.run))
     throw io::ConfigError("--out", out, "is the run's own folder: its results are never overwritten");
-  io::prepare_results_folder(out, io::FolderMode::fresh, a.force);
+  const auto lock = io::prepare_locked_results_folder(out, a.force);
   scenarios::RunOptions options;
   options.output_dir = out;
   options.build = {SFRDEM_VERSION, SFRDEM_GIT_REVISION};

@@ -50,10 +50,7 @@ void run_scene(const RunArguments& a) {
     if (const std::size_t stale = io::remove_stale_temporaries(out))
       spdlog::info("{}: removed {} partial file{} left by the interrupted run", out, stale, stale == 1 ? "" : "s");
   } else {
-    // A folder that exists is locked before --force may clear it: a live run's folder is never cleared.
-    if (fs::is_directory(out)) lock = std::make_unique<io::FolderLock>(out);
-    io::prepare_results_folder(out, io::FolderMode::fresh, a.force);
-    if (!lock) lock = std::make_unique<io::FolderLock>(out);
+    lock = io::prepare_locked_results_folder(out, a.force);
   }
   scenarios::RunOptions options;
   options.output_dir = out;

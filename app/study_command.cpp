@@ -25,7 +25,7 @@ struct StabilityArguments {
 };
 
 void run_stability(const StabilityArguments& a) {
-  io::prepare_results_folder(a.out, io::FolderMode::fresh, a.force);
+  const auto lock = io::prepare_locked_results_folder(a.out, a.force);
   scenarios::StabilitySettings settings;
   settings.threads = a.threads;
   spdlog::info("stability map: {} step sizes x 3 tests x 4 methods", settings.dt_over_tc.size());

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,7 +22,9 @@ void CsvTable::add_row(const std::vector<double>& values) {
 
 std::string CsvTable::text() const {
   std::ostringstream s;
-  s.precision(12);
+  // max_digits10 (17): every number reads back as the very double written, so that a run measured
+  // again from its files (the silo's flow_rate.csv) gives the numbers the run gave.
+  s.precision(std::numeric_limits<double>::max_digits10);
   for (std::size_t c = 0; c < columns_.size(); ++c) s << (c ? "," : "") << columns_[c];
   s << "\n";
   for (const auto& row : rows_) {

@@ -50,6 +50,14 @@ void prepare_results_folder(const std::string& dir, FolderMode mode, bool force)
   if (error) throw ConfigError(dir, "", "cannot make the results folder: " + error.message());
 }
 
+std::unique_ptr<FolderLock> prepare_locked_results_folder(const std::string& dir, bool force) {
+  std::unique_ptr<FolderLock> lock;
+  if (fs::is_directory(dir)) lock = std::make_unique<FolderLock>(dir);
+  prepare_results_folder(dir, FolderMode::fresh, force);
+  if (!lock) lock = std::make_unique<FolderLock>(dir);
+  return lock;
+}
+
 Manifest::Manifest(std::string dir, const BuildInfo& build, const std::string& input_file,
                    const nlohmann::json& resolved)
     : dir_(std::move(dir)) {

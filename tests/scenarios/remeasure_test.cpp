@@ -1,10 +1,12 @@
 // `sfrdem remeasure`: a finished run measured again from its snapshots gives the very numbers it
 // measured in situ, another window gives another measurement, and nothing but measure.* and sfr.*
-// keys may change; bad requests are refused with exit 2 and nothing written.
+// keys may change; bad requests (a run without snapshots, a folder a live run holds) are refused
+// with exit 2 and nothing written.
 #include "campaign_support.hpp"
 #include "scene_fixtures.hpp"
 #include "scene_runner.hpp"
 
+#include "io/folder_lock.hpp"
 #include "io/lammps_files.hpp"
 #include "io/snapshot_file.hpp"
 
@@ -52,9 +54,9 @@ TEST_F(Remeasure, TheSameSettingsGiveTheSameSiloNumbers) {
   const auto before = read_json(*silo_ + "/comparison.json")["dem"], after = read_json(out + "/comparison.json")["dem"];
   EXPECT_EQ(after["width2_slope"], before["width2_slope"]);
   EXPECT_EQ(after["width2_slope_uncertainty"], before["width2_slope_uncertainty"]);
-  // The discharge comes back from the run's flow_rate.csv, written to 12 digits.
-  EXPECT_NEAR(after["flow_rate"]["rate"].get<double>(), before["flow_rate"]["rate"].get<double>(),
-              1e-9 * before["flow_rate"]["rate"].get<double>());
+  // The discharge comes back from the run's flow_rate.csv, whose numbers read back exactly.
+  EXPECT_EQ(after["flow_rate"]["rate"], before["flow_rate"]["rate"]);
+  EXPECT_EQ(after["flow_rate"]["uncertainty"], before["flow_rate"]["uncertainty"]);
   EXPECT_EQ(read_text(out + "/width.csv"), read_text(*silo_ + "/width.csv"));
 }
 
@@ -83,6 +85,27 @@ TEST_F(Remeasure, RefusesWhatWouldChangeTheRunOrOverwriteIt) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   r = run_sfrdem({"remeasure", std::filesystem::temp_directory_path().string(), "--out", out});
   EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+TEST_F(Remeasure, RefusesARunWithoutSnapshotsAndNeverClearsALiveRunsFolder) {
+  namespace fs = std::filesystem;
+  // A run that kept no snapshots: refused by name, before any folder is made.
+  const fs::path bare = fresh_folder("remeasure-no-snapshots");
+  fs::copy(*silo_, bare, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  fs::remove_all(bare / "snapshots");
+  const std::string out = fresh_folder("remeasured-nothing");
+  auto r = run_sfrdem({"remeasure", bare.string(), "--out", out});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("measure.write_snapshots"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written for a refused request";
+  // A folder a live run holds (its lock taken here) is not cleared, even with --force.
+  const fs::path live = fresh_folder("remeasure-live");
+  fs::create_directories(live);
+  std::ofstream(live / "manifest.json") << "{\"status\": \"running\"}";
+  const io::FolderLock held(live.string());
+  r = run_sfrdem({"remeasure", *silo_, "--out", live.string(), "--force"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(fs::exists(live / "manifest.json")) << "the live run's folder was cleared";
 }
 
 // Another engine's frames measured like for like: the run's own snapshots written out as LAMMPS text
