@@ -11,6 +11,11 @@
 
 namespace sfrdem {
 
+// The least distance allowed between a particle and its own periodic image: twice the interaction
+// range (the largest diameter plus the neighbour skin), so that no pair is seen through two images.
+// The engine refuses a state that breaks it; scenes check their geometry against it up front.
+inline double minimum_allowed_image_distance(double max_diameter, double skin) { return 2.0 * (max_diameter + skin); }
+
 struct ImageTransform {
   Mat3 rotation = Mat3::Identity();
   Vec3 shift = Vec3::Zero();  // x' = rotation * x + shift

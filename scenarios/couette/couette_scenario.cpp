@@ -3,6 +3,7 @@
 // mobile gap, and a frozen rough layer r_out < r < r_out + 4d; the core is replaced by a static
 // cylindrical wall. Measures omega(r)/omega by the displacement method, in the thesis's slice and in
 // thin height slices. Optionally only a wedge of the ring is simulated, with rotationally periodic faces.
+#include "engine/boundaries.hpp"
 #include "measure/displacement_profiles.hpp"
 #include "measure/profile_serialization.hpp"
 #include "measure/transient.hpp"
@@ -125,6 +126,17 @@ class CouetteScenario : public ChapterScene {
       // Closer to the axis a particle would meet its own periodic image across the wedge.
       if (wedge_ < 2.0 * M_PI - 1e-12 && fill_inner_ * wedge_ < 3.0)
         c.error(key, "is too close to the axis for the wedge: the arc there, r times the angle, must be at least 3 d");
+    }
+    // The engine's own rule for the innermost particles, checked here so that it stops the run
+    // before anything is written rather than at the first neighbour build.
+    if (wedge_ < 2.0 * M_PI - 1e-12) {
+      const double chord = 2.0 * fill_inner_ * std::sin(0.5 * std::min(wedge_, M_PI));
+      const double needed = minimum_allowed_image_distance(c.number("particles.diameter"), c.number("neighbor.skin"));
+      if (chord < needed)
+        c.error(c.is_null("geometry.fill_inner_radius") ? "geometry.wedge_angle" : "geometry.fill_inner_radius",
+                "leaves the innermost particles (r = " + std::to_string(fill_inner_) + " d) " + std::to_string(chord) +
+                    " d from their own periodic image across the wedge; at least twice the diameter plus the "
+                    "neighbour skin (" + std::to_string(needed) + " d) is needed");
     }
     try {
       profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(0.0));

@@ -2,6 +2,7 @@
 // with a slot orifice -a < x < a opened at t = 0; particles that leave are deleted. Measures the
 // downward-velocity profile v_z(x) at several heights by the displacement method (in situ, or from
 // the snapshot files), the mean-square width against height, and the flow rate.
+#include "engine/boundaries.hpp"
 #include "measure/displacement_profiles.hpp"
 #include "measure/flow_rate_profile.hpp"
 #include "measure/profile_serialization.hpp"
@@ -71,6 +72,10 @@ class SiloScenario : public ChapterScene {
     half_width_ = c.number("geometry.half_width");
     depth_ = c.number("geometry.depth");
     orifice_ = c.number("geometry.orifice_half_width");
+    if (const double needed = minimum_allowed_image_distance(c.number("particles.diameter"), c.number("neighbor.skin"));
+        depth_ < needed)
+      c.error("geometry.depth", "the periodic depth must be at least twice the diameter plus the neighbour skin (" +
+                                    std::to_string(needed) + " d), or a particle would meet its own image");
     if (orifice_ >= half_width_)
       c.error("geometry.orifice_half_width", "the orifice (half width " + std::to_string(orifice_) +
                                                  ") must be narrower than the silo (half width " +

@@ -1,6 +1,6 @@
 #pragma once
-// `sfrdem study speed-accuracy FILE`: run a study's variants as a campaign (resumable, packings
-// shared where the variants allow), then judge each against the reference (speed_accuracy_analysis)
+// `sfrdem study speed-accuracy FILE`: run a study's variants as a campaign (resumable; every variant
+// builds its own packing, from the same seed), then judge each against the reference (speed_accuracy_analysis)
 // and write speed_accuracy.json, speed_accuracy.csv, the charts (error against cost, log axes, the
 // Pareto front) and speed_accuracy.md into the study folder.
 #include <string>

@@ -78,6 +78,16 @@ TEST(BadInput, FillInnerRadiusOnlyForPoursAndClearOfTheAxis) {
                  "geometry.fill_inner_radius", "too close to the axis");
 }
 
+// The engine refuses a particle nearer than twice (diameter + skin) = 2.2 d to its own periodic
+// image once the run has begun; the scenes refuse such geometry up front.
+TEST(BadInput, PeriodicImagesNearerThanTheInteractionRange) {
+  expect_refused({{"scenario", "silo"}, {"geometry", {{"depth", 2}}}}, "geometry.depth", "twice the diameter");
+  // A 10 degree wedge of a cell with r_in = 10 d: its innermost particles, at r_in - band = 6 d, are
+  // 2 x 6 x sin(5 deg) = 1.05 d from their images.
+  expect_refused({{"scenario", "couette"}, {"geometry", {{"wedge_angle", 10}, {"inner_radius", 10}}}},
+                 "geometry.wedge_angle", "own periodic image");
+}
+
 #ifdef SFRDEM_BINARY
 int run_binary(const std::string& arguments) {
   const int status = std::system((std::string(SFRDEM_BINARY) + " " + arguments + " > /dev/null 2>&1").c_str());
