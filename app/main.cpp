@@ -9,7 +9,9 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <sys/prctl.h>
 
 namespace sfrdem::app {
 std::vector<Command>& registered_commands() {
@@ -19,6 +21,9 @@ std::vector<Command>& registered_commands() {
 }  // namespace sfrdem::app
 
 int main(int argc, char** argv) {
+  // A campaign starts its cases through /proc/self/exe (case_processes.cpp), which the kernel would
+  // name "exe": the name argv[0] gives is what ps, pgrep and top users look for.
+  if (argc > 0) ::prctl(PR_SET_NAME, std::filesystem::path(argv[0]).filename().c_str());
   CLI::App program{"sfrdem: discrete-element simulation of dense granular flow, and Stochastic Flow Rule predictions"};
   // The version names the CPU path a run takes here by default (parallel.cpu_path "auto").
   std::string paths;

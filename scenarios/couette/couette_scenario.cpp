@@ -18,6 +18,7 @@
 #include "scenarios/scene_schema.hpp"
 #include "sfr/profile_fits.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -134,9 +135,10 @@ class CouetteScenario : public ChapterScene {
       const double needed = minimum_allowed_image_distance(c.number("particles.diameter"), c.number("neighbor.skin"));
       if (chord < needed)
         c.error(c.is_null("geometry.fill_inner_radius") ? "geometry.wedge_angle" : "geometry.fill_inner_radius",
-                "leaves the innermost particles (r = " + std::to_string(fill_inner_) + " d) " + std::to_string(chord) +
-                    " d from their own periodic image across the wedge; at least twice the diameter plus the "
-                    "neighbour skin (" + std::to_string(needed) + " d) is needed");
+                fmt::format("leaves the innermost particles (r = {:.4g} d) {:.4g} d from their own periodic image "
+                            "across the wedge; at least twice the sum of the diameter and the neighbour skin "
+                            "({:.4g} d) is needed",
+                            fill_inner_, chord, needed));
     }
     try {
       profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(0.0));

@@ -19,6 +19,7 @@
 #include "scenarios/scene_schema.hpp"
 #include "sfr/profile_fits.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -74,8 +75,9 @@ class SiloScenario : public ChapterScene {
     orifice_ = c.number("geometry.orifice_half_width");
     if (const double needed = minimum_allowed_image_distance(c.number("particles.diameter"), c.number("neighbor.skin"));
         depth_ < needed)
-      c.error("geometry.depth", "the periodic depth must be at least twice the diameter plus the neighbour skin (" +
-                                    std::to_string(needed) + " d), or a particle would meet its own image");
+      c.error("geometry.depth", fmt::format("the periodic depth must be at least twice the sum of the diameter and "
+                                            "the neighbour skin ({:.4g} d), or a particle would meet its own image",
+                                            needed));
     if (orifice_ >= half_width_)
       c.error("geometry.orifice_half_width", "the orifice (half width " + std::to_string(orifice_) +
                                                  ") must be narrower than the silo (half width " +

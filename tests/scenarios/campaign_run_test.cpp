@@ -124,6 +124,7 @@ TEST(CampaignEndToEnd, KeepsRunningItsOwnProgramWhenTheFileIsReplacedMidway) {
   // sweep's own code and finish.
   const std::string dir = fresh_folder("campaign-rebuilt");
   const fs::path program = fs::path(dir) / "sfrdem";
+  fs::create_directories(dir);
   fs::copy_file(SFRDEM_BINARY, program);
   const json campaign = {{"campaign", "rebuilt"},
                          {"base", quick_silo()},
@@ -139,6 +140,8 @@ TEST(CampaignEndToEnd, KeepsRunningItsOwnProgramWhenTheFileIsReplacedMidway) {
   fs::remove(program);  // as a linker does: the old file goes, a new one takes its name
   std::ofstream(program) << "#!/bin/sh\necho 'a rebuilt program' >&2\nexit 99\n";
   fs::permissions(program, fs::perms::owner_all);
+  // The sweep makes a case's log just before it starts it: none yet, so the second starts after this.
+  ASSERT_FALSE(fs::exists(out + "/logs/second.log")) << "the first case ended before the program was replaced";
   EXPECT_EQ(wait_for_exit(sweep), 0) << read_text(dir + "/sweep.log");
   const json m = read_json(out + "/campaign_manifest.json");
   ASSERT_EQ(m["cases"].size(), 2u) << m.dump(2);

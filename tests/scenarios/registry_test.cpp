@@ -81,7 +81,7 @@ TEST(BadInput, FillInnerRadiusOnlyForPoursAndClearOfTheAxis) {
 // The engine refuses a particle nearer than twice (diameter + skin) = 2.2 d to its own periodic
 // image once the run has begun; the scenes refuse such geometry up front.
 TEST(BadInput, PeriodicImagesNearerThanTheInteractionRange) {
-  expect_refused({{"scenario", "silo"}, {"geometry", {{"depth", 2}}}}, "geometry.depth", "twice the diameter");
+  expect_refused({{"scenario", "silo"}, {"geometry", {{"depth", 2}}}}, "geometry.depth", "twice the sum of the diameter");
   // A 10 degree wedge of a cell with r_in = 10 d: its innermost particles, at r_in - band = 6 d, are
   // 2 x 6 x sin(5 deg) = 1.05 d from their images.
   expect_refused({{"scenario", "couette"}, {"geometry", {{"wedge_angle", 10}, {"inner_radius", 10}}}},
