@@ -87,18 +87,19 @@ void Simulation::rebuild() {
       hi = hi.cwiseMax(x);
     }
   }
+  const double min_image = minimum_allowed_image_distance(2.0 * max_radius, settings_.neighbor.skin);
   for (int a = 0; a < 3; ++a)
     if (boundaries_.periodic(a)) {
       lo[a] = boundaries_.lo()[a];
       hi[a] = boundaries_.hi()[a];
-      if (boundaries_.hi()[a] - boundaries_.lo()[a] < minimum_allowed_image_distance(2.0 * max_radius, settings_.neighbor.skin))
+      if (boundaries_.hi()[a] - boundaries_.lo()[a] < min_image)
         throw std::invalid_argument("periodic length along axis " + std::to_string(a) +
                                     " must be at least twice the interaction range " + std::to_string(reach));
     }
   if (boundaries_.has_wedge())
     for (const Vec3& x : kept_x) {
       const double rho = std::hypot(x.x() - boundaries_.wedge_centre().x(), x.y() - boundaries_.wedge_centre().y());
-      if (boundaries_.minimum_image_distance_at(rho) < minimum_allowed_image_distance(2.0 * max_radius, settings_.neighbor.skin))
+      if (boundaries_.minimum_image_distance_at(rho) < min_image)
         throw std::invalid_argument("a particle at distance " + std::to_string(rho) +
                                     " from the wedge axis would meet its own image: the wedge is too narrow there");
     }

@@ -124,19 +124,16 @@ class CouetteScenario : public ChapterScene {
         c.error(key, "applies to poured packings only (generate fills the kept annulus, a file brings its own)");
       fill_inner_ = c.number(key);
       if (fill_inner_ > r_in_ - band_ + 1e-9) c.error(key, "must not exceed r_in - band (the core is deleted below it)");
-      // Closer to the axis a particle would meet its own periodic image across the wedge.
-      if (wedge_ < 2.0 * M_PI - 1e-12 && fill_inner_ * wedge_ < 3.0)
-        c.error(key, "is too close to the axis for the wedge: the arc there, r times the angle, must be at least 3 d");
     }
-    // The engine's own rule for the innermost particles, checked here so that it stops the run
-    // before anything is written rather than at the first neighbour build.
+    // Closer to the axis a particle would meet its own periodic image across the wedge: the engine's
+    // own rule, checked here so that it stops the run before anything is written.
     if (wedge_ < 2.0 * M_PI - 1e-12) {
       const double chord = 2.0 * fill_inner_ * std::sin(0.5 * std::min(wedge_, M_PI));
       const double needed = minimum_allowed_image_distance(c.number("particles.diameter"), c.number("neighbor.skin"));
       if (chord < needed)
         c.error(c.is_null("geometry.fill_inner_radius") ? "geometry.wedge_angle" : "geometry.fill_inner_radius",
-                fmt::format("leaves the innermost particles (r = {:.4g} d) {:.4g} d from their own periodic image "
-                            "across the wedge; at least twice the sum of the diameter and the neighbour skin "
+                fmt::format("is too close to the axis for the wedge: the innermost particles (r = {:.4g} d) lie "
+                            "{:.4g} d from their own periodic image; at least twice the sum of the diameter and the neighbour skin "
                             "({:.4g} d) is needed",
                             fill_inner_, chord, needed));
     }

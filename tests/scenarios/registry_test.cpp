@@ -73,8 +73,8 @@ TEST(BadInput, FillInnerRadiusOnlyForPoursAndClearOfTheAxis) {
                  "geometry.fill_inner_radius", "poured packings only");
   expect_refused({{"scenario", "couette"}, {"geometry", {{"fill_inner_radius", 38}}}}, "geometry.fill_inner_radius",
                  "must not exceed r_in - band");
-  // 30 degrees at r = 5 d is an arc of 2.6 d: a particle there would meet its own image.
-  expect_refused({{"scenario", "couette"}, {"geometry", {{"wedge_angle", 30}, {"fill_inner_radius", 5}}}},
+  // 30 degrees at r = 4 d is a chord of 2.07 d, less than 2 (d + skin) = 2.2 d.
+  expect_refused({{"scenario", "couette"}, {"geometry", {{"wedge_angle", 30}, {"fill_inner_radius", 4}}}},
                  "geometry.fill_inner_radius", "too close to the axis");
 }
 
@@ -85,7 +85,7 @@ TEST(BadInput, PeriodicImagesNearerThanTheInteractionRange) {
   // A 10 degree wedge of a cell with r_in = 10 d: its innermost particles, at r_in - band = 6 d, are
   // 2 x 6 x sin(5 deg) = 1.05 d from their images.
   expect_refused({{"scenario", "couette"}, {"geometry", {{"wedge_angle", 10}, {"inner_radius", 10}}}},
-                 "geometry.wedge_angle", "own periodic image");
+                 "geometry.wedge_angle", "too close to the axis");
 }
 
 #ifdef SFRDEM_BINARY
