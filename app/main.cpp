@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
   program.set_version_flag("--version", std::string("sfrdem ") + SFRDEM_VERSION + " (" + SFRDEM_GIT_REVISION +
                                             ")\ncpu path: " + path + " (this build and CPU have " + paths + ")");
   program.require_subcommand(1);
-  spdlog::set_pattern("[%H:%M:%S] %v");
+  // The level is shown ("warning: ...", as compilers say it), coloured on a terminal.
+  spdlog::set_pattern("[%H:%M:%S] %^%l%$: %v");
   for (const auto& command : sfrdem::app::registered_commands()) command.add_to(program);
   try {
     program.parse(argc, argv);

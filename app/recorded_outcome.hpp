@@ -1,9 +1,12 @@
 #pragma once
-// The end of a command that writes a results folder: its manifest says how the work ended
-// ("finished", "interrupted: ...; continue with --resume DIR" or "failed: ..."), and the folder is
-// named on standard output.
+// The life of a command that writes a results folder: it says what it starts (on the terminal and in
+// the folder's run.log), its manifest and run.log say how the work ended ("finished", "interrupted:
+// ...; continue with --resume DIR" or "failed: ..."), and the folder is named on standard output.
 #include "io/results_folder.hpp"
+#include "io/run_log.hpp"
 #include "scenarios/run/interrupt.hpp"
+
+#include <spdlog/spdlog.h>
 
 #include <functional>
 #include <iostream>
@@ -11,20 +14,26 @@
 
 namespace sfrdem::app {
 
-inline void run_recording_outcome(io::Manifest& manifest, const std::string& out, const std::function<void()>& work) {
+inline void run_recording_outcome(io::Manifest& manifest, const std::string& out, const std::string& starting,
+                                  const std::function<void()>& work) {
+  io::RunLog log(out);
+  spdlog::info("{}", starting);
+  // The terminal hears of an interruption or a failure from main(), on stderr; run.log here.
+  const auto end = [&](spdlog::level::level_enum level, const std::string& status) {
+    manifest.set_status(status);
+    manifest.write();
+    log.note(level, out + ": " + status);
+  };
   try {
     work();
   } catch (const scenarios::Interrupted& e) {
-    manifest.set_status("interrupted: " + std::string(e.what()) + "; continue with --resume " + out);
-    manifest.write();
+    end(spdlog::level::warn, "interrupted: " + std::string(e.what()) + "; continue with --resume " + out);
     throw;
   } catch (const std::exception& e) {
-    manifest.set_status(std::string("failed: ") + e.what());
-    manifest.write();
+    end(spdlog::level::err, std::string("failed: ") + e.what());
     throw;
   }
-  manifest.set_status("finished");
-  manifest.write();
+  end(spdlog::level::info, "finished");
   std::cout << "results in " << out << "\n";
 }
 

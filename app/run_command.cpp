@@ -10,7 +10,9 @@
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <memory>
+#include <thread>
 
 namespace sfrdem::app {
 namespace {
@@ -20,7 +22,7 @@ struct RunArguments {
   std::string out;
   std::string resume;
   double stop_at = INFINITY;
-  int threads = 1;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool force = false;
 };
 
@@ -70,8 +72,10 @@ void run_scene(const RunArguments& a) {
   }
   manifest.data()["threads"] = a.threads;
   manifest.write();
-  spdlog::info("{} '{}' -> {}{}", scene.type->name, a.file, out, resume ? " (resuming)" : "");
-  run_recording_outcome(manifest, out, [&] { scene.scenario->run(options, manifest); });
+  const std::string starting =
+      fmt::format("{} '{}' -> {}{} on {} thread{}", scene.type->name, a.file, out, resume ? " (resuming)" : "",
+                  a.threads, a.threads == 1 ? "" : "s");
+  run_recording_outcome(manifest, out, starting, [&] { scene.scenario->run(options, manifest); });
 }
 
 const CommandRegistration registration{"run", [](CLI::App& program) {
@@ -79,7 +83,7 @@ const CommandRegistration registration{"run", [](CLI::App& program) {
   auto* run = program.add_subcommand("run", "run one scene from a JSON file");
   run->add_option("file", args->file, "scene JSON file")->required()->check(CLI::ExistingFile);
   run->add_option("--out", args->out, "results folder (default results/<file stem>)");
-  run->add_option("--threads", args->threads, "worker threads (results do not depend on it)")
+  run->add_option("--threads", args->threads, "worker threads (default: the machine's hardware threads; results do not depend on it)")
       ->check(CLI::Range(1, 1024));
   run->add_flag("--force", args->force, "overwrite a results folder that holds earlier results");
   run->add_option("--resume", args->resume, "continue the interrupted run in this results folder from its checkpoint")

@@ -20,21 +20,31 @@ void CsvTable::add_row(const std::vector<double>& values) {
   rows_.push_back(values);
 }
 
+namespace {
+// max_digits10 (17): every number reads back as the very double written, so that a run measured
+// again from its files (the silo's flow_rate.csv) gives the numbers the run gave.
+void write_row(std::ostream& s, const std::vector<double>& row) {
+  s.precision(std::numeric_limits<double>::max_digits10);
+  for (std::size_t c = 0; c < row.size(); ++c) {
+    if (c) s << ",";
+    if (std::isfinite(row[c])) s << row[c];
+    else s << "nan";
+  }
+  s << "\n";
+}
+}  // namespace
+
+std::string CsvTable::row_text(const std::vector<double>& values) {
+  std::ostringstream s;
+  write_row(s, values);
+  return s.str();
+}
+
 std::string CsvTable::text() const {
   std::ostringstream s;
-  // max_digits10 (17): every number reads back as the very double written, so that a run measured
-  // again from its files (the silo's flow_rate.csv) gives the numbers the run gave.
-  s.precision(std::numeric_limits<double>::max_digits10);
   for (std::size_t c = 0; c < columns_.size(); ++c) s << (c ? "," : "") << columns_[c];
   s << "\n";
-  for (const auto& row : rows_) {
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      if (c) s << ",";
-      if (std::isfinite(row[c])) s << row[c];
-      else s << "nan";
-    }
-    s << "\n";
-  }
+  for (const auto& row : rows_) write_row(s, row);
   return s.str();
 }
 

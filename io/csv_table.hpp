@@ -11,6 +11,8 @@ class CsvTable {
   void add_row(const std::vector<double>& values);
   std::size_t rows() const { return rows_.size(); }
   std::string text() const;
+  // One row as text() writes it, its newline included.
+  static std::string row_text(const std::vector<double>& values);
   void write(const std::string& path) const;  // atomically
   // A table as write() wrote it ("nan" for a missing number). Throws std::runtime_error naming the
   // file when it cannot be read or a row has the wrong number of cells.

@@ -4,6 +4,7 @@
 #include "engine/simulation.hpp"
 #include "io/atomic_file.hpp"
 #include "io/engine_config.hpp"
+#include "io/growing_csv.hpp"
 #include "io/lammps_files.hpp"
 #include "scenarios/progress.hpp"
 #include "scenarios/scenario.hpp"
@@ -60,12 +61,13 @@ class BoxScenario : public Scenario {
     const auto dump_every = static_cast<std::uint64_t>(config_.integer("output.dump_every"));
     const fs::path out(options.output_dir);
     if (dump_every) fs::create_directories(out / "dump");
-    std::string thermo = "step,time,kinetic_energy,touching_pairs,wall_contacts,rebuilds,max_overlap\n";
+    io::GrowingCsv thermo({"step", "time", "kinetic_energy", "touching_pairs", "wall_contacts", "rebuilds", "max_overlap"});
+    thermo.open((out / "thermo.csv").string());
     auto record = [&] {
       const auto& s = simulation->statistics();
-      thermo += fmt::format("{},{:.6f},{:.10g},{},{},{},{:.6g}\n", simulation->step_count(), simulation->time(),
-                            simulation->kinetic_energy(), s.touching_pairs, s.wall_contacts, s.rebuilds,
-                            simulation->last_health().max_overlap_fraction);
+      thermo.add_row({static_cast<double>(simulation->step_count()), simulation->time(), simulation->kinetic_energy(),
+                      static_cast<double>(s.touching_pairs), static_cast<double>(s.wall_contacts),
+                      static_cast<double>(s.rebuilds), simulation->last_health().max_overlap_fraction});
     };
     auto dump = [&] {
       const auto name = (out / "dump" / fmt::format("dump.{:09d}.lammpstrj", simulation->step_count())).string();
@@ -89,7 +91,6 @@ class BoxScenario : public Scenario {
       progress.update(simulation->time(), simulation->statistics().particle_steps);
     }
     progress.finish(simulation->time(), simulation->statistics().particle_steps);
-    io::write_atomically((out / "thermo.csv").string(), [&](std::ostream& o) { o << thermo; });
 
     const auto& s = simulation->statistics();
     const double n = static_cast<double>(simulation->particles().size());

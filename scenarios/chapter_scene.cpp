@@ -155,7 +155,8 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
   build(sim);
   const auto [box_lo, box_hi] = dump_box();
   outputs_ = std::make_unique<ParticleOutputs>(
-      output_dir_, ParticleOutputSettings{config_.number("output.dump_every"), config_.number("output.vtk_every"), 0.0, 0.0},
+      output_dir_, ParticleOutputSettings{config_.number("output.dump_every"), config_.number("output.vtk_every"), 0.0, 0.0,
+                                          config_.boolean("output.compress")},
       box_lo, box_hi);
   InterruptGuard guard;
   SceneRun run(sim, output_dir_, config_.json(), config_.number("output.checkpoint_every"),
@@ -186,13 +187,13 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
       config_.error("", e.what());
     }
   }
+  thermo_.open((fs::path(output_dir_) / "thermo.csv").string());
   make_packing(sim, run);
   run_scene_phases(sim, run);
   // The closing row, once: a run resumed from its final checkpoint (killed while it wrote its
   // results) holds it already.
-  if (const auto times = thermo_.column("time"); times.empty() || times.back() != sim.time()) record_thermo(sim);
+  if (const auto times = thermo_.table().column("time"); times.empty() || times.back() != sim.time()) record_thermo(sim);
   run.checkpoint();
-  thermo_.write((fs::path(output_dir_) / "thermo.csv").string());
 
   nlohmann::json& results = manifest.data()["results"];
   const auto& st = sim.statistics();
@@ -323,7 +324,7 @@ void ChapterScene::save_state(std::ostream& out) const {
   binary::put_f64(out, packing_stats_.mean_fraction);
   binary::put_f64(out, packing_stats_.kinetic_energy_per_particle);
   binary::put_f64(out, next_thermo_);
-  thermo_.save(out);
+  thermo_.table().save(out);
   outputs_->save(out);
   save_scene_state(out);
 }
@@ -344,7 +345,7 @@ void ChapterScene::load_state(std::istream& in) {
   packing_stats_.mean_fraction = r.f64();
   packing_stats_.kinetic_energy_per_particle = r.f64();
   next_thermo_ = r.f64();
-  thermo_.load(in);
+  thermo_.table().load(in);
   outputs_->load(in);
   load_scene_state(in);
 }

@@ -4,7 +4,7 @@
 // files, checkpoints and resume. A scene supplies its geometry and its phases through the hooks.
 #include "engine/simulation.hpp"
 #include "measure/profile_frame.hpp"
-#include "io/csv_table.hpp"
+#include "io/growing_csv.hpp"
 #include "io/lammps_files.hpp"
 #include "scenarios/packing/packing_stats.hpp"
 #include "scenarios/packing/pour.hpp"
@@ -92,8 +92,8 @@ class ChapterScene : public Scenario {
   double settled_time_ = 0.0;
   PackingStats packing_stats_;
   double next_thermo_ = 0.0;
-  io::CsvTable thermo_{{"time", "particles", "kinetic_energy_per_particle", "touching_pairs", "max_overlap",
-                        "removed", "rebuilds"}};
+  io::GrowingCsv thermo_{{"time", "particles", "kinetic_energy_per_particle", "touching_pairs", "max_overlap",
+                        "removed", "rebuilds"}};  // thermo.csv, growing
   std::unique_ptr<ParticleOutputs> outputs_;
 };
 

@@ -43,7 +43,10 @@ double packing_tau(const io::Config& c, double particles, double base_area) {
 io::Schema output_schema() {
   io::Schema s;
   s.number("output.dump_every", 0.0, "tau", Range::non_negative(), "LAMMPS text dumps in dump/ (0: none)");
-  s.number("output.vtk_every", 0.0, "tau", Range::non_negative(), "VTK files in vtk/ for ParaView (0: none)");
+  s.number("output.vtk_every", 0.0, "tau", Range::non_negative(), "VTK files in vtk/ for ParaView and OVITO (0: none)");
+  s.boolean("output.compress", false,
+            "gzip the dumps (dump/*.lammpstrj.gz, as LAMMPS's dump */gz) and zlib-compress the VTK files' arrays "
+            "(binary, a third to a quarter of the text); OVITO and ParaView read both");
   s.number("output.checkpoint_every", 20.0, "tau", Range::non_negative(),
            "checkpoints (also written on SIGINT/SIGTERM); 0: only then");
   s.number("output.thermo_every", 1.0, "tau", Range::positive(), "rows of thermo.csv");

@@ -18,10 +18,11 @@ function(sfrdem_test_folder folder)
   set_tests_properties(${folder} PROPERTIES LABELS ${folder} TIMEOUT 1500)
 endfunction()
 
+find_package(ZLIB REQUIRED)  # the io tests decode compressed files themselves
 sfrdem_test_folder(engine sfrdem_engine)
 sfrdem_test_folder(sfr sfrdem_sfr)
 sfrdem_test_folder(measure sfrdem_measure)
-sfrdem_test_folder(io sfrdem_io sfrdem_engine)
+sfrdem_test_folder(io sfrdem_io sfrdem_engine ZLIB::ZLIB)
 sfrdem_test_folder(scenarios sfrdem_scenarios)
 sfrdem_test_folder(crosscheck sfrdem_io sfrdem_engine)
 sfrdem_test_folder(docs)

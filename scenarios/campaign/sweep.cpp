@@ -2,6 +2,7 @@
 
 #include "io/config.hpp"
 #include "io/config_error.hpp"
+#include "io/run_log.hpp"
 #include "scenarios/campaign/campaign_cost.hpp"
 #include "scenarios/campaign/campaign_expansion.hpp"
 #include "scenarios/campaign/campaign_folder.hpp"
@@ -120,7 +121,8 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
 
   const Throughput throughput = throughput_for(o, campaign, layout, threads);
   const CostEstimate cost = estimate_cost(campaign, to_run, throughput, o.slurm_dir.empty() ? jobs : 1 << 20);
-  std::cout << describe_plan(campaign, states, cost, throughput, o.slurm_dir.empty() ? jobs : 0, threads);
+  const std::string plan = describe_plan(campaign, states, cost, throughput, o.slurm_dir.empty() ? jobs : 0, threads);
+  std::cout << plan;
   if (o.slurm_dir.empty() && jobs * threads > hardware)
     spdlog::warn("sweep: {} cases at once with {} thread{} each is more than the {} hardware threads: they will share "
                  "cores and run slower than estimated",
@@ -132,6 +134,8 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
 
   fs::create_directories(root);
   if (!lock) lock.emplace(root);
+  io::RunLog log(root);
+  log.note(spdlog::level::info, "sweep " + o.campaign_file + " -> " + root + "\n" + plan);
   write_scenes(campaign, layout);
   json manifest = campaign_manifest(campaign, layout);
   manifest["estimate"] = {{"particle_steps", cost.particle_steps},

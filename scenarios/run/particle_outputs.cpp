@@ -1,6 +1,7 @@
 #include "scenarios/run/particle_outputs.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/gzip.hpp"
 #include "io/lammps_files.hpp"
 #include "io/snapshot_file.hpp"
 
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <istream>
 #include <ostream>
+#include <sstream>
 
 namespace sfrdem::scenarios {
 
@@ -21,7 +23,9 @@ ParticleOutputs::ParticleOutputs(std::string output_dir, ParticleOutputSettings 
   next_dump_ = next_vtk_ = next_snapshot_ = settings_.start;
   if (settings_.dump_every > 0) fs::create_directories(fs::path(dir_) / "dump");
   if (settings_.snapshot_every > 0) fs::create_directories(snapshot_folder());
-  if (settings_.vtk_every > 0) vtk_ = std::make_unique<io::VtkSeries>((fs::path(dir_) / "vtk").string());
+  if (settings_.vtk_every > 0)
+    vtk_ = std::make_unique<io::VtkSeries>((fs::path(dir_) / "vtk").string(),
+                                           settings_.compress ? io::VtkEncoding::zlib : io::VtkEncoding::ascii);
 }
 
 std::string ParticleOutputs::snapshot_folder() const { return (fs::path(dir_) / "snapshots").string(); }
@@ -36,12 +40,15 @@ void ParticleOutputs::write_due(const Simulation& s) {
   const double t = s.time(), dt = s.dt();
   const auto step = s.step_count();
   if (due(next_dump_, settings_.dump_every, t, dt)) {
-    const auto name = (fs::path(dir_) / "dump" / fmt::format("dump.{:09d}.lammpstrj", step)).string();
+    const auto name = (fs::path(dir_) / "dump" /
+                       fmt::format("dump.{:09d}.lammpstrj{}", step, settings_.compress ? ".gz" : ""))
+                          .string();
     const auto& b = s.boundaries();
-    io::write_atomically(name, [&](std::ostream& o) {
-      io::write_lammps_dump(o, {static_cast<long long>(step), lo_, hi_, {b.periodic(0), b.periodic(1), b.periodic(2)}},
-                            s.particles());
-    });
+    std::ostringstream text;
+    io::write_lammps_dump(text, {static_cast<long long>(step), lo_, hi_, {b.periodic(0), b.periodic(1), b.periodic(2)}},
+                          s.particles());
+    const std::string bytes = settings_.compress ? io::gzip(text.str()) : text.str();
+    io::write_atomically(name, [&](std::ostream& o) { o << bytes; }, /*binary=*/true);
   }
   if (due(next_vtk_, settings_.vtk_every, t, dt)) vtk_->add(s);
   if (due(next_snapshot_, settings_.snapshot_every, t, dt))

@@ -1,6 +1,7 @@
 #pragma once
 // The particle files of a run, each at its own interval in simulated time: LAMMPS text dumps (OVITO),
-// VTK for ParaView, and compact binary snapshots with ids (for the displacement measurements).
+// VTK for ParaView and OVITO, both plain or compressed, and compact binary snapshots with ids (for the
+// displacement measurements).
 #include "engine/simulation.hpp"
 #include "io/vtk_file.hpp"
 
@@ -14,6 +15,7 @@ struct ParticleOutputSettings {
   double vtk_every = 0.0;
   double snapshot_every = 0.0;
   double start = 0.0;           // no file before this time
+  bool compress = false;        // dumps gzipped, VTK arrays zlib-compressed
 };
 
 class ParticleOutputs {

@@ -6,7 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <zlib.h>
+
 #include <charconv>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -130,6 +134,79 @@ TEST(VtkFile, PolyDataHoldsPointsVertsAndEveryPointArray) {
   EXPECT_EQ(arrays.at("offsets").values, (std::vector<double>{1, 2, 3}));
   EXPECT_EQ(arrays.at("TimeValue").values, (std::vector<double>{12.5}));
   EXPECT_EQ(arrays.at("step").values, (std::vector<double>{125000}));
+}
+
+// The appended, zlib-compressed arrays of a .vtp decoded as VTK's reader does (header of UInt64s:
+// blocks, block size, partial last block, compressed sizes; then the blocks), into numbers.
+std::map<std::string, Array> compressed_arrays(const std::string& xml) {
+  const std::string marker = "<AppendedData encoding=\"raw\">";
+  const auto data_at = xml.find('_', xml.find(marker)) + 1;
+  std::map<std::string, Array> arrays;
+  for (auto at = xml.find("<DataArray"); at != std::string::npos; at = xml.find("<DataArray", at + 1)) {
+    const std::string tag = xml.substr(at, xml.find('>', at) - at);
+    if (attribute(tag, "format") != "appended") continue;
+    const char* head = xml.data() + data_at + std::stoull(attribute(tag, "offset"));
+    std::uint64_t blocks, block_size, last;
+    std::memcpy(&blocks, head, 8);
+    std::memcpy(&block_size, head + 8, 8);
+    std::memcpy(&last, head + 16, 8);
+    std::string raw;
+    const char* packed = head + 24 + 8 * blocks;
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      std::uint64_t packed_size;
+      std::memcpy(&packed_size, head + 24 + 8 * b, 8);
+      uLongf size = (b + 1 == blocks && last != 0) ? last : block_size;
+      std::string block(size, '\0');
+      EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(block.data()), &size, reinterpret_cast<const Bytef*>(packed),
+                           packed_size), Z_OK);
+      raw.append(block.data(), size);
+      packed += packed_size;
+    }
+    Array a;
+    a.type = attribute(tag, "type");
+    a.components = std::stoi(attribute(tag, "NumberOfComponents"));
+    const auto read_all = [&](auto zero) {
+      using T = decltype(zero);
+      EXPECT_EQ(raw.size() % sizeof(T), 0u);
+      for (std::size_t k = 0; k < raw.size() / sizeof(T); ++k) {
+        T v;
+        std::memcpy(&v, raw.data() + k * sizeof(T), sizeof(T));
+        a.values.push_back(static_cast<double>(v));
+      }
+    };
+    if (a.type == "Float64") read_all(double{});
+    else if (a.type == "UInt64") read_all(std::uint64_t{});
+    else if (a.type == "Int64") read_all(std::int64_t{});
+    else if (a.type == "UInt8") read_all(std::uint8_t{});
+    else ADD_FAILURE() << "unexpected type " << a.type;
+    arrays[attribute(tag, "Name")] = a;
+  }
+  return arrays;
+}
+
+TEST(VtkFile, CompressedFramesHoldTheSameNumbersAsTextOnes) {
+  TempFolder folder;
+  fs::create_directories(folder.path);
+  ParticleStore p = three_particles();
+  // Enough particles for several zlib blocks of 1 MiB in the 3-vectors (24 bytes per particle).
+  for (int k = 0; k < 100000; ++k)
+    p.add(testing::sphere(100 + k, Vec3(0.001 * k, std::sin(k), 1.0 / (k + 1)), Vec3(k % 7, -0.5, 1e-3 * k)));
+  const std::string text = (folder.path / "text.vtp").string(), packed = (folder.path / "packed.vtp").string();
+  write_vtk_particles(text, p, 12.5, 125000, VtkEncoding::ascii);
+  write_vtk_particles(packed, p, 12.5, 125000, VtkEncoding::zlib);
+  const std::string xml = read_text(packed);
+  EXPECT_NE(xml.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+  EXPECT_LT(fs::file_size(packed), fs::file_size(text) / 2);
+  const auto expected = data_arrays(read_text(text));
+  const auto decoded = compressed_arrays(xml);
+  for (const char* name : {"id", "radius", "group", "velocity", "angular_velocity", "force", "position", "connectivity",
+                           "offsets"}) {
+    ASSERT_TRUE(decoded.count(name)) << name;
+    EXPECT_EQ(decoded.at(name).type, expected.at(name).type) << name;
+    EXPECT_EQ(decoded.at(name).components, expected.at(name).components) << name;
+    EXPECT_TRUE(decoded.at(name).values == expected.at(name).values) << name << ": not the same numbers, bit for bit";
+  }
+  EXPECT_EQ(decoded.at("position").values.size(), 3 * p.size());
 }
 
 std::vector<std::pair<double, std::string>> collection(const std::string& path) {

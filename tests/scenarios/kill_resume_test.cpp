@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -134,6 +135,49 @@ TEST(KillResume, SceneKilledAtManyMomentsEndsAsIfNeverStopped) {
   EXPECT_EQ(nlohmann::json::parse(read_text((killed / "manifest.json").string()))["status"], "finished");
   EXPECT_EQ(temporaries_under(killed), 0u);
   expect_same_results(whole, killed);
+}
+
+// A long run can be watched: thermo.csv gains its rows as the run goes (not only at the end), and the
+// results folder's run.log says what the run said, with how each part of it ended.
+TEST(KillResume, ThermoAndRunLogGrowWhileTheRunGoes) {
+  const fs::path root = fresh_folder("growing-files");
+  const fs::path scene = write_scene(root, "silo.json", 3);
+  const fs::path dir = root / "run";
+  const std::string log = (root / "log.txt").string();
+  const pid_t pid = start_sfrdem({"run", scene.string(), "--out", dir.string(), "--stop-at", "2"}, log);
+  // Seen while the program still runs: at least three rows past the header.
+  std::string thermo_while_running, run_log_while_running;
+  int status = 0;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    const std::string text = fs::exists(dir / "thermo.csv") ? read_text((dir / "thermo.csv").string()) : "";
+    if (std::count(text.begin(), text.end(), '\n') >= 4 && text.back() == '\n') {
+      thermo_while_running = text;
+      run_log_while_running = read_text((dir / "run.log").string());
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::waitpid(pid, &status, 0);
+  ASSERT_EQ(WEXITSTATUS(status), 130) << read_text(log);  // stopped at t = 2 with a checkpoint
+  ASSERT_FALSE(thermo_while_running.empty()) << "thermo.csv had no rows while the run went";
+  EXPECT_NE(run_log_while_running.find("silo '" + scene.string() + "' -> " + dir.string()), std::string::npos)
+      << run_log_while_running;
+
+  const auto resumed = run_sfrdem({"run", scene.string(), "--resume", dir.string()});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  const std::string thermo = read_text((dir / "thermo.csv").string());
+  EXPECT_EQ(thermo.rfind(thermo_while_running, 0), 0u) << "the rows seen early are the final file's first rows";
+  EXPECT_GT(thermo.size(), thermo_while_running.size());
+  // Both parts of the run, in order, each with its end; the terminal's lines carry their level.
+  const std::string run_log = read_text((dir / "run.log").string());
+  const auto interrupted = run_log.find("] warning: " + dir.string() + ": interrupted");
+  const auto resuming = run_log.find("(resuming)");
+  const auto finished = run_log.find("] info: " + dir.string() + ": finished");
+  EXPECT_NE(interrupted, std::string::npos) << run_log;
+  EXPECT_NE(resuming, std::string::npos) << run_log;
+  EXPECT_NE(finished, std::string::npos) << run_log;
+  EXPECT_TRUE(interrupted < resuming && resuming < finished) << run_log;
+  EXPECT_NE(resumed.output.find("] info: silo: "), std::string::npos) << resumed.output;
 }
 
 TEST(KillResume, CampaignKilledAndStartedAgainFinishesEveryCaseOnce) {
