@@ -46,12 +46,43 @@ if(NOT SFRDEM_GIT_REVISION)
   set(SFRDEM_GIT_REVISION "unknown")
 endif()
 
+include(GNUInstallDirs)
+# A library of the installed package, sfrdem::<folder>, with its headers under include/sfrdem/<folder>
+# (included as "<folder>/name.hpp", as inside the project).
+function(sfrdem_installed_library target folder)
+  add_library(sfrdem::${folder} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${folder})
+  install(TARGETS ${target} EXPORT sfrdemTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_SOURCE_DIR}/${folder}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sfrdem/${folder}
+          FILES_MATCHING PATTERN "*.hpp")
+endfunction()
+
 add_subdirectory(engine)
 add_subdirectory(sfr)
 add_subdirectory(measure)
 add_subdirectory(io)
 add_subdirectory(scenarios)
 add_subdirectory(app)
+
+# `cmake --install build --prefix DIR`: the program, the libraries with their CMake package, the plot
+# scripts (scenarios/CMakeLists.txt), the presets, campaigns and studies in the layout their relative
+# paths expect, and the documentation.
+install(EXPORT sfrdemTargets NAMESPACE sfrdem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sfrdem)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/sfrdemConfig.cmake.in ${CMAKE_BINARY_DIR}/sfrdemConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sfrdem
+                              PATH_VARS CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/sfrdemConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/sfrdemConfig.cmake ${CMAKE_BINARY_DIR}/sfrdemConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sfrdem)
+install(DIRECTORY campaigns studies DESTINATION ${CMAKE_INSTALL_DATADIR}/sfrdem)
+file(GLOB SFRDEM_PRESETS RELATIVE ${CMAKE_SOURCE_DIR} scenarios/*/*.json)
+foreach(preset ${SFRDEM_PRESETS})
+  get_filename_component(folder ${preset} DIRECTORY)
+  install(FILES ${preset} DESTINATION ${CMAKE_INSTALL_DATADIR}/sfrdem/${folder})
+endforeach()
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 enable_testing()
 add_subdirectory(tests)

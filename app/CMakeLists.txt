@@ -7,3 +7,4 @@ target_link_libraries(sfrdem PRIVATE sfrdem_scenarios sfrdem_sfr CLI11::CLI11 nl
 target_compile_definitions(sfrdem PRIVATE SFRDEM_VERSION="${PROJECT_VERSION}"
                                           SFRDEM_GIT_REVISION="${SFRDEM_GIT_REVISION}")
 set_target_properties(sfrdem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+install(TARGETS sfrdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

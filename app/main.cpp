@@ -3,6 +3,7 @@
 #include "engine/cpu_path.hpp"
 #include "engine/health_check.hpp"
 #include "io/config_error.hpp"
+#include "scenarios/comparison/run_report.hpp"
 #include "scenarios/run/interrupt.hpp"
 
 #include <CLI/CLI.hpp>
@@ -25,13 +26,15 @@ int main(int argc, char** argv) {
   // name "exe": the name argv[0] gives is what ps, pgrep and top users look for.
   if (argc > 0) ::prctl(PR_SET_NAME, std::filesystem::path(argv[0]).filename().c_str());
   CLI::App program{"sfrdem: discrete-element simulation of dense granular flow, and Stochastic Flow Rule predictions"};
-  // The version names the CPU path a run takes here by default (parallel.cpu_path "auto").
+  // The version names the CPU path a run takes here by default (parallel.cpu_path "auto"), and where
+  // the program finds its plot scripts.
   std::string paths;
   for (const sfrdem::CpuPath p : sfrdem::available_cpu_paths())
     paths += std::string(paths.empty() ? "" : ", ") + sfrdem::cpu_path_name(p);
   const char* path = sfrdem::cpu_path_name(sfrdem::resolve_cpu_path(sfrdem::CpuPath::automatic));
   program.set_version_flag("--version", std::string("sfrdem ") + SFRDEM_VERSION + " (" + SFRDEM_GIT_REVISION +
-                                            ")\ncpu path: " + path + " (this build and CPU have " + paths + ")");
+                                            ")\ncpu path: " + path + " (this build and CPU have " + paths +
+                                            ")\nplot scripts: " + sfrdem::scenarios::scripts_dir());
   program.require_subcommand(1);
   // The level is shown ("warning: ...", as compilers say it), coloured on a terminal.
   spdlog::set_pattern("[%H:%M:%S] %^%l%$: %v");

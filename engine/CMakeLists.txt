@@ -1,9 +1,11 @@
 # The DEM engine: particles, contact laws, neighbour search, walls, boundaries, the step graph.
 file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sfrdem_engine ${ENGINE_SOURCES})
-target_include_directories(sfrdem_engine PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(sfrdem_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sfrdem>)
+sfrdem_installed_library(sfrdem_engine engine)
 target_link_libraries(sfrdem_engine PUBLIC Eigen3::Eigen TBB::tbb OpenMP::OpenMP_CXX spdlog::spdlog
-                                    PRIVATE sfrdem_options)
+                                    PRIVATE $<BUILD_INTERFACE:sfrdem_options>)
 # -fno-math-errno and -fno-trapping-math let the branch-free contact loop vectorise (nothing reads errno
 # or floating-point exception flags); neither changes a result. No -ffast-math: results must match
 # LAMMPS and stay reproducible. -ffp-contract=off: no fused multiply-add, so that the AVX2 and AVX-512

@@ -26,3 +26,11 @@ sfrdem_test_folder(io sfrdem_io sfrdem_engine ZLIB::ZLIB)
 sfrdem_test_folder(scenarios sfrdem_scenarios)
 sfrdem_test_folder(crosscheck sfrdem_io sfrdem_engine)
 sfrdem_test_folder(docs)
+
+# The installed package, used from outside (tests/install/check_install.sh). Not from the sanitizer
+# build: its instrumented libraries would need the sanitizers' run time to link a consumer.
+if(NOT SFRDEM_SANITIZE)
+  add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
+                                ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install-check)
+  set_tests_properties(install PROPERTIES LABELS install TIMEOUT 600)
+endif()

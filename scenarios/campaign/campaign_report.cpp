@@ -219,7 +219,7 @@ json write_campaign_report(const Campaign& campaign, const CampaignLayout& layou
   for (const char* png : {"profiles_linear.png", "profiles_log.png", "half_width_friction.png", "collapse.png",
                           "radius_comparison.png", "width2.png"})
     fs::remove(fs::path(layout.root) / png);
-  const bool plotted = run_plot_script("../campaign/plot_campaign.py", "'" + layout.root + "'");
+  const bool plotted = run_plot_script("campaign/plot_campaign.py", "'" + layout.root + "'");
 
   const auto s = studies(campaign);
   std::size_t finished = 0;

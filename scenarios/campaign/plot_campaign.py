@@ -18,6 +18,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from plot_files import save_figure  # noqa: E402
+
 
 def read_table(path):
     with open(path) as f:
@@ -44,7 +47,7 @@ def finished(campaign, folder):
 
 def save(fig, folder, name):
     fig.tight_layout()
-    fig.savefig(os.path.join(folder, name), dpi=120)
+    save_figure(fig, os.path.join(folder, name), dpi=120)
     plt.close(fig)
 
 

@@ -16,6 +16,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from plot_files import save_figure  # noqa: E402
+
 
 def read_table(path):
     with open(path) as f:
@@ -47,7 +50,7 @@ def couette(folder):
         ax.set_title("Couette: DEM b = %.3g d, SFR H1 b = %.3g d" % (
             comparison["half_width_dem"], comparison["sfr"]["half_width"][comparison["fitted_quantity"]]["H1"]))
         fig.tight_layout()
-        fig.savefig(os.path.join(folder, "comparison_%s.png" % scale), dpi=120)
+        save_figure(fig, os.path.join(folder, "comparison_%s.png" % scale), dpi=120)
         plt.close(fig)
 
 
@@ -66,7 +69,7 @@ def silo(folder):
     ax.set_title("Silo: DEM (points) and SFR (lines)")
     ax.legend(frameon=False, fontsize=7, ncol=2)
     fig.tight_layout()
-    fig.savefig(os.path.join(folder, "comparison_profiles.png"), dpi=120)
+    save_figure(fig, os.path.join(folder, "comparison_profiles.png"), dpi=120)
     plt.close(fig)
     fig, ax = plt.subplots(figsize=(6, 4.2))
     h = comparison["heights"]
@@ -79,7 +82,7 @@ def silo(folder):
     ax.set_ylabel("W^2 / d^2")
     ax.legend(frameon=False)
     fig.tight_layout()
-    fig.savefig(os.path.join(folder, "comparison_width2.png"), dpi=120)
+    save_figure(fig, os.path.join(folder, "comparison_width2.png"), dpi=120)
     plt.close(fig)
 
 

@@ -13,9 +13,17 @@ namespace sfrdem::scenarios {
 
 namespace fs = std::filesystem;
 
+// $SFRDEM_SCRIPTS, else share/sfrdem/scripts beside the program: <prefix>/share/... for an installed
+// sfrdem (<prefix>/bin/sfrdem), <build>/share/... in a build folder (the build copies the scripts
+// there; a test program in <build>/tests finds them as an installed one does). No source path is
+// compiled in, so a moved or installed program still plots.
 std::string scripts_dir() {
   if (const char* env = std::getenv("SFRDEM_SCRIPTS")) return env;
-  return SFRDEM_SCRIPTS_DIR;
+  std::error_code error;
+  const fs::path here = fs::read_symlink("/proc/self/exe", error).parent_path();
+  const fs::path installed = (here / ".." / "share" / "sfrdem" / "scripts").lexically_normal();
+  const fs::path beside = here / "share" / "sfrdem" / "scripts";
+  return (fs::is_directory(installed) || !fs::is_directory(beside) ? installed : beside).string();
 }
 
 bool run_plot_script(const std::string& script, const std::string& arguments) {
@@ -65,7 +73,7 @@ double num(const nlohmann::json& j, const std::string& pointer) {
 
 void write_run_report(const std::string& dir, const std::string& scene, const nlohmann::json& c,
                       const nlohmann::json& results) {
-  const bool plotted = run_plot_script("plot_run.py", "'" + dir + "' " + scene);
+  const bool plotted = run_plot_script("comparison/plot_run.py", "'" + dir + "' " + scene);
   std::ostringstream md;
   md.precision(4);
   md << "# " << scene << " run: DEM against the Stochastic Flow Rule\n\n";

@@ -1,5 +1,5 @@
 #pragma once
-// The comparison's human side: PNG plots (by the matplotlib script beside this file) and a short
+// The comparison's human side: PNG plots (by the matplotlib script plot_run.py beside this file) and a short
 // report.md that embeds them and says in one line each what agrees and what does not.
 #include <nlohmann/json.hpp>
 
@@ -11,9 +11,11 @@ namespace sfrdem::scenarios {
 void write_run_report(const std::string& dir, const std::string& scene, const nlohmann::json& comparison,
                       const nlohmann::json& results);
 
-// Runs a plot script (python3 + matplotlib) with arguments; returns false, with a warning, when it
-// cannot (no python3 or matplotlib): plots are a convenience, never a reason to fail a run.
+// Runs a plot script (python3 + matplotlib; `script` relative to scripts_dir(), as
+// "comparison/plot_run.py") with arguments; returns false, with a warning, when it cannot (no python3
+// or matplotlib): plots are a convenience, never a reason to fail a run.
 bool run_plot_script(const std::string& script, const std::string& arguments);
+// The folder of the plot scripts (the sources' scenarios/*/*.py).
 std::string scripts_dir();
 
 // One-line verdicts: "agrees" within two combined standard errors, else by how much and how many.

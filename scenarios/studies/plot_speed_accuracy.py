@@ -15,6 +15,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from plot_files import save_figure  # noqa: E402
+
 folder = sys.argv[1]
 study = json.load(open(os.path.join(folder, "speed_accuracy.json")))
 observables = study["observables"]
@@ -79,4 +82,4 @@ fig.legend(handles=handles + ([plt.Line2D([], [], color="k", label="Pareto front
 fig.suptitle("%s: filled markers are errors beyond %g combined standard errors, hollow ones are within them "
              "(grey tick: that uncertainty)" % (study["study"], k_sigma), fontsize=9)
 fig.tight_layout(rect=(0, 0.07, 1, 0.97))
-fig.savefig(os.path.join(folder, "speed_accuracy.png"), dpi=110)
+save_figure(fig, os.path.join(folder, "speed_accuracy.png"), dpi=110)

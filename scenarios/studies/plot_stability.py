@@ -12,6 +12,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from plot_files import save_figure  # noqa: E402
+
 folder = sys.argv[1]
 rows = list(csv.DictReader(open(os.path.join(folder, "stability.csv"))))
 tests = ["collision", "packing_at_rest", "sheared_flow"]
@@ -46,4 +49,4 @@ axes[0][0].legend(fontsize=7, frameon=False)
 fig.suptitle("Stability map: crosses and faint lines mark the steps at which the health check stopped the run "
              "or the result was unphysical", fontsize=10)
 fig.tight_layout()
-fig.savefig(os.path.join(folder, "stability.png"), dpi=110)
+save_figure(fig, os.path.join(folder, "stability.png"), dpi=110)

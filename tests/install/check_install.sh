@@ -1,0 +1,32 @@
+#!/bin/sh
+# `cmake --install` into a fresh prefix, then as a user of the installed package would: a project of
+# its own finds sfrdem with find_package and links sfrdem::engine and sfrdem::io (and checks a
+# collision's physics), and the installed program, run from elsewhere, finds its plot scripts and
+# presets under the prefix, with no path into the sources or the build folder.
+# Usage: check_install.sh BUILD_DIR SOURCE_DIR WORK_DIR
+set -eu
+build=$1 source=$2 work=$3
+rm -rf "$work"
+mkdir -p "$work"
+prefix="$work/prefix"
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+cmake -S "$source/tests/install/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$prefix" \
+      -DCMAKE_BUILD_TYPE=Release > "$work/consumer-configure.log"
+cmake --build "$work/consumer" -j 2 > "$work/consumer-build.log"
+"$work/consumer/two_spheres" "$work"
+
+cd "$work"
+"$prefix/bin/sfrdem" --version | tee "$work/version.txt"
+grep -qF "plot scripts: $prefix/share/sfrdem/scripts" "$work/version.txt"
+for script in comparison/plot_run.py campaign/plot_campaign.py studies/plot_speed_accuracy.py plot_files.py; do
+  test -f "$prefix/share/sfrdem/scripts/$script"
+done
+# The installed campaigns find their presets by their relative paths, as in the sources.
+"$prefix/bin/sfrdem" sweep "$prefix/share/sfrdem/campaigns/friction-sweep-fast.json" --dry-run --throughput 1e7 \
+  > "$work/dry-run.txt"
+grep -q "every case is valid" "$work/dry-run.txt"
+if strings "$prefix/bin/sfrdem" | grep -qF "$source/"; then
+  echo "the installed program holds a path into the sources" >&2
+  exit 1
+fi
+echo "install check passed"
