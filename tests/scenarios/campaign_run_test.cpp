@@ -2,13 +2,15 @@
 // by SIGINT while the second runs (forwarded, so the case checkpoints), the same command resumes it
 // without touching the finished case, and campaign.json and report.md gather both. A failing case is
 // reported, blocks the case that needs its packing, and is not retried unless asked. A sweep whose
-// program file is replaced midway (a rebuild) runs its remaining cases with its own code.
+// program file is replaced midway (a rebuild) runs its remaining cases with its own code. A case
+// whose checkpoint was damaged starts again.
 #include "campaign_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 
 namespace sfrdem::testing {
 namespace {
@@ -146,6 +148,42 @@ TEST(CampaignEndToEnd, KeepsRunningItsOwnProgramWhenTheFileIsReplacedMidway) {
   const json m = read_json(out + "/campaign_manifest.json");
   ASSERT_EQ(m["cases"].size(), 2u) << m.dump(2);
   for (const auto& c : m["cases"]) EXPECT_EQ(c["status"], "finished") << c.dump();
+}
+
+TEST(CampaignEndToEnd, ACaseWhoseCheckpointIsDamagedStartsAgainAndEndsAsAnUninterruptedRun) {
+  // A disk error or a half-copied folder damages an interrupted case's checkpoint: the sweep started
+  // again must not resume from it (nor fail), but run the case from the start, to the same results.
+  const std::string dir = fresh_folder("campaign-damaged-checkpoint");
+  const json campaign = {{"campaign", "damaged"},
+                         {"base", quick_silo()},
+                         {"cases", json::parse(R"([{"name": "only", "drain.duration": 20, "measure.window_end": 20}])")}};
+  const std::string file = write_json_file(dir, "damaged.json", campaign);
+  const auto sweep_into = [&](const std::string& out) {
+    return std::vector<std::string>{"sweep", file, "--out", out, "--jobs", "1", "--threads", "1", "--throughput", "1e7"};
+  };
+  const std::string whole = dir + "/whole", out = dir + "/results", checkpoint = out + "/cases/only/checkpoint.bin";
+  ASSERT_EQ(run_sfrdem(sweep_into(whole)).exit_code, 0);
+
+  const pid_t first = start_sfrdem(sweep_into(out), dir + "/first.log");
+  ASSERT_TRUE(wait_until([&] { return fs::exists(checkpoint); }, 120)) << read_text(dir + "/first.log");
+  ::kill(first, SIGINT);
+  ASSERT_EQ(wait_for_exit(first), 130) << read_text(dir + "/first.log");
+  {
+    std::fstream bytes(checkpoint, std::ios::in | std::ios::out | std::ios::binary);
+    bytes.seekp(static_cast<std::streamoff>(fs::file_size(checkpoint) / 2));
+    bytes.put('\x5a');  // one byte in the middle of the payload: its CRC-32 no longer holds
+  }
+  const auto again = run_sfrdem(sweep_into(out));
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("to restart"), std::string::npos) << "the plan says so: " << again.output;
+  EXPECT_NE(again.output.find("starting case only"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("(starting again)"), std::string::npos) << again.output;
+  EXPECT_EQ(again.output.find("resuming"), std::string::npos) << again.output;
+  const json manifest = read_json(out + "/cases/only/manifest.json");
+  EXPECT_EQ(manifest["status"], "finished");
+  EXPECT_FALSE(manifest.contains("resumed")) << "a fresh start, not a resumption";
+  for (const std::string f : {"profiles.csv", "width.csv", "flow_rate.csv", "thermo.csv"})
+    EXPECT_TRUE(read_text(out + "/cases/only/" + f) == read_text(whole + "/cases/only/" + f)) << f;
 }
 
 }  // namespace
