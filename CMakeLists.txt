@@ -81,6 +81,7 @@ foreach(preset ${SFRDEM_PRESETS})
   get_filename_component(folder ${preset} DIRECTORY)
   install(FILES ${preset} DESTINATION ${CMAKE_INSTALL_DATADIR}/sfrdem/${folder})
 endforeach()
+install(DIRECTORY python/sfrdem DESTINATION ${CMAKE_INSTALL_DATADIR}/sfrdem/python PATTERN __pycache__ EXCLUDE)
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 

@@ -27,6 +27,15 @@ sfrdem_test_folder(scenarios sfrdem_scenarios)
 sfrdem_test_folder(crosscheck sfrdem_io sfrdem_engine)
 sfrdem_test_folder(docs)
 
+# The Python package (python/sfrdem) on synthetic files and on what this build's program writes.
+# Debian's interpreter, where apt puts numpy. Not under the sanitizers: it tests the readers.
+if(NOT SFRDEM_SANITIZE)
+  add_test(NAME python COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_SOURCE_DIR}/python/tests
+                               -t ${CMAKE_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES LABELS python TIMEOUT 600
+                                         ENVIRONMENT "SFRDEM_BINARY=$<TARGET_FILE:sfrdem>;PYTHONDONTWRITEBYTECODE=1")
+endif()
+
 # The installed package, used from outside (tests/install/check_install.sh). Not from the sanitizer
 # build: its instrumented libraries would need the sanitizers' run time to link a consumer.
 if(NOT SFRDEM_SANITIZE)

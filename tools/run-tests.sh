@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs the whole test suite: every test of the Release build in build/, then the same tests built
+# Runs the whole test suite: every test of the Release build in build/ (the C++ tests, the Python
+# package's, and a consumer project built against a fresh install), then the C++ tests built
 # with AddressSanitizer and UndefinedBehaviorSanitizer (Debug) in build-sanitize/.
 # Run tools/setup.sh first (it installs the packages and makes build/).
 set -euo pipefail

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up sfrdem on a fresh Debian 12 machine and runs the small default scene:
 #   1. installs every package the build, tests, benchmarks and plots need (apt; needs root or sudo);
-#   2. configures a Release build into build/ and builds it;
+#   2. makes the Python package importable (`import sfrdem`), then configures a Release build into
+#      build/ and builds it;
 #   3. runs examples/couette-small.json (a 30 degree wedge of a small shear cell, about a minute on
 #      2 cores; unless --no-run) and prints where its results are.
 set -euo pipefail
@@ -33,6 +34,16 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
   "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
+
+# `import sfrdem` (python/sfrdem, the readers of results folders) for this user's Debian python3, and
+# for the python3 first on PATH when that is another: a .pth file in the user's site-packages names
+# the folder, so the package follows this checkout (nothing is copied).
+for python in /usr/bin/python3 "$(command -v python3)"; do
+  [ -x "$python" ] || continue
+  site=$("$python" -m site --user-site)
+  mkdir -p "$site"
+  echo "$PWD/python" > "$site/sfrdem.pth"
+done
 
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
