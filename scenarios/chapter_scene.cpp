@@ -264,7 +264,7 @@ void ChapterScene::make_packing(Simulation& sim, SceneRun& run) {
                      name_, threshold);
     }
     settled_time_ = sim.time();
-    packing_stats_ = packing_stats(sim.particles(), fill_region().base_area());
+    packing_stats_ = packing_stats(sim.particles(), fill_region().occupied_by(sim.particles()).base_area());
     spdlog::info("{}: packing settled at t = {:.2f} tau: {} particles, bed height {:.2f} d, bulk fraction {:.4f}",
                  name_, settled_time_, packing_stats_.particles, packing_stats_.bed_height, packing_stats_.bulk_fraction);
     if (config_.boolean("packing.save")) {

@@ -1,6 +1,6 @@
 #pragma once
 // What a packing is: its bulk packing fraction and the height of its top surface, from the vertical
-// profile of solid fraction in slabs one diameter thick over the region's base area.
+// profile of solid fraction in slabs one diameter thick over the floor it covers (FillRegion::occupied_by).
 #include "engine/particle_store.hpp"
 
 namespace sfrdem::scenarios {

@@ -1,5 +1,6 @@
 #include "scenarios/packing/region.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sfrdem::scenarios {
@@ -7,6 +8,31 @@ namespace sfrdem::scenarios {
 double FillRegion::base_area() const {
   if (shape == Shape::box) return (x_hi - x_lo) * (y_hi - y_lo);
   return 0.5 * angle * (r_hi * r_hi - r_lo * r_lo);
+}
+
+FillRegion FillRegion::occupied_by(const ParticleStore& p) const {
+  if (p.size() == 0) return *this;
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double span[2] = {shape == Shape::box ? p.x[i].x() : std::hypot(p.x[i].x(), p.x[i].y()), p.x[i].y()};
+    for (int a = 0; a < 2; ++a) {
+      lo[a] = std::min(lo[a], span[a] - p.radius[i]);
+      hi[a] = std::max(hi[a], span[a] + p.radius[i]);
+    }
+  }
+  FillRegion r = *this;
+  if (shape == Shape::annulus) {
+    r.r_lo = std::max(r_lo, lo[0]);
+    r.r_hi = std::min(r_hi, hi[0]);
+    return r;
+  }
+  r.x_lo = std::max(x_lo, lo[0]);
+  r.x_hi = std::min(x_hi, hi[0]);
+  if (!periodic_y) {
+    r.y_lo = std::max(y_lo, lo[1]);
+    r.y_hi = std::min(y_hi, hi[1]);
+  }
+  return r;
 }
 
 Vec3 FillRegion::random_point(Random& random, double margin) const {
