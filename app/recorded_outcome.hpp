@@ -10,21 +10,23 @@
 
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <string>
 
 namespace sfrdem::app {
 
 inline void run_recording_outcome(io::Manifest& manifest, const std::string& out, const std::string& starting,
                                   const std::function<void()>& work) {
-  io::RunLog log(out);
-  spdlog::info("{}", starting);
+  std::optional<io::RunLog> log;
   // The terminal hears of an interruption or a failure from main(), on stderr; run.log here.
   const auto end = [&](spdlog::level::level_enum level, const std::string& status) {
     manifest.set_status(status);
     manifest.write();
-    log.note(level, out + ": " + status);
+    if (log) log->note(level, out + ": " + status);
   };
   try {
+    log.emplace(out);
+    spdlog::info("{}", starting);
     work();
   } catch (const scenarios::Interrupted& e) {
     end(spdlog::level::warn, "interrupted: " + std::string(e.what()) + "; continue with --resume " + out);
