@@ -144,7 +144,7 @@ TEST(KillResume, ThermoAndRunLogGrowWhileTheRunGoes) {
   const fs::path scene = write_scene(root, "silo.json", 3);
   const fs::path dir = root / "run";
   const std::string log = (root / "log.txt").string();
-  const pid_t pid = start_sfrdem({"run", scene.string(), "--out", dir.string(), "--stop-at", "2"}, log);
+  const pid_t pid = start_sfrdem({"run", scene.string(), "--out", dir.string(), "--stop-at", "6"}, log);
   // Seen while the program still runs: at least three rows past the header.
   std::string thermo_while_running, run_log_while_running;
   int status = 0;
@@ -158,7 +158,7 @@ TEST(KillResume, ThermoAndRunLogGrowWhileTheRunGoes) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   ::waitpid(pid, &status, 0);
-  ASSERT_EQ(WEXITSTATUS(status), 130) << read_text(log);  // stopped at t = 2 with a checkpoint
+  ASSERT_EQ(WEXITSTATUS(status), 130) << read_text(log);  // stopped at t = 6 with a checkpoint
   ASSERT_FALSE(thermo_while_running.empty()) << "thermo.csv had no rows while the run went";
   EXPECT_NE(run_log_while_running.find("silo '" + scene.string() + "' -> " + dir.string()), std::string::npos)
       << run_log_while_running;
