@@ -12,17 +12,25 @@
 #include <filesystem>
 #include <algorithm>
 #include <memory>
+#include <sched.h>
 #include <thread>
 
 namespace sfrdem::app {
 namespace {
+
+// The cores this process may run on (its affinity: taskset, a Slurm allocation), not the machine's.
+int usable_cores() {
+  cpu_set_t set;
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 struct RunArguments {
   std::string file;
   std::string out;
   std::string resume;
   double stop_at = INFINITY;
-  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int threads = usable_cores();
   bool force = false;
 };
 
@@ -83,7 +91,7 @@ const CommandRegistration registration{"run", [](CLI::App& program) {
   auto* run = program.add_subcommand("run", "run one scene from a JSON file");
   run->add_option("file", args->file, "scene JSON file")->required()->check(CLI::ExistingFile);
   run->add_option("--out", args->out, "results folder (default results/<file stem>)");
-  run->add_option("--threads", args->threads, "worker threads (default: the machine's hardware threads; results do not depend on it)")
+  run->add_option("--threads", args->threads, "worker threads (default: the cores this process may use; results do not depend on it)")
       ->check(CLI::Range(1, 1024));
   run->add_flag("--force", args->force, "overwrite a results folder that holds earlier results");
   run->add_option("--resume", args->resume, "continue the interrupted run in this results folder from its checkpoint")

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -31,8 +32,13 @@ RunLog::~RunLog() {
 }
 
 void RunLog::note(spdlog::level::level_enum level, const std::string& text) {
-  sink_->log(spdlog::details::log_msg(spdlog::default_logger()->name(), level, text));
-  sink_->flush();
+  // A log that cannot be written (a full disk) must not replace the error being reported.
+  try {
+    sink_->log(spdlog::details::log_msg(spdlog::default_logger()->name(), level, text));
+    sink_->flush();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sfrdem: run.log: %s\n", e.what());
+  }
 }
 
 }  // namespace sfrdem::io

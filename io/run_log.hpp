@@ -2,7 +2,8 @@
 // run.log: what a command that writes a results folder says (its start, progress, warnings and how
 // it ended), kept in that folder with the date, and appended to by every resumption, so that a long
 // run's story outlives the terminal it was started from. While a RunLog lives, every line of the
-// program's log also goes to the file, flushed as it is written.
+// program's log also goes to the file, flushed as it is written. It adds and removes a sink of the
+// default logger, so it is made and destroyed while no other thread logs, and never nested.
 #include <spdlog/common.h>
 
 #include <memory>

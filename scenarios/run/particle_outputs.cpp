@@ -44,11 +44,19 @@ void ParticleOutputs::write_due(const Simulation& s) {
                        fmt::format("dump.{:09d}.lammpstrj{}", step, settings_.compress ? ".gz" : ""))
                           .string();
     const auto& b = s.boundaries();
-    std::ostringstream text;
-    io::write_lammps_dump(text, {static_cast<long long>(step), lo_, hi_, {b.periodic(0), b.periodic(1), b.periodic(2)}},
-                          s.particles());
-    const std::string bytes = settings_.compress ? io::gzip(text.str()) : text.str();
-    io::write_atomically(name, [&](std::ostream& o) { o << bytes; }, /*binary=*/true);
+    const io::DumpFrame frame{static_cast<long long>(step), lo_, hi_, {b.periodic(0), b.periodic(1), b.periodic(2)}};
+    io::write_atomically(
+        name,
+        [&](std::ostream& o) {
+          if (!settings_.compress) {
+            io::write_lammps_dump(o, frame, s.particles());
+          } else {
+            std::ostringstream text;  // gzipped whole: a dump is at most tens of MB
+            io::write_lammps_dump(text, frame, s.particles());
+            o << io::gzip(text.str());
+          }
+        },
+        /*binary=*/true);
   }
   if (due(next_vtk_, settings_.vtk_every, t, dt)) vtk_->add(s);
   if (due(next_snapshot_, settings_.snapshot_every, t, dt))

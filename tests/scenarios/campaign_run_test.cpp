@@ -170,8 +170,11 @@ TEST(CampaignEndToEnd, ACaseWhoseCheckpointIsDamagedStartsAgainAndEndsAsAnUninte
   ASSERT_EQ(wait_for_exit(first), 130) << read_text(dir + "/first.log");
   {
     std::fstream bytes(checkpoint, std::ios::in | std::ios::out | std::ios::binary);
-    bytes.seekp(static_cast<std::streamoff>(fs::file_size(checkpoint) / 2));
-    bytes.put('\x5a');  // one byte in the middle of the payload: its CRC-32 no longer holds
+    const auto middle = static_cast<std::streamoff>(fs::file_size(checkpoint) / 2);
+    bytes.seekg(middle);
+    const char was = static_cast<char>(bytes.get());
+    bytes.seekp(middle);
+    bytes.put(static_cast<char>(was ^ 0x5a));  // one byte of the payload changed: its CRC-32 no longer holds
   }
   const auto again = run_sfrdem(sweep_into(out));
   EXPECT_EQ(again.exit_code, 0) << again.output;

@@ -113,7 +113,7 @@ TEST(KillResume, SceneKilledAtManyMomentsEndsAsIfNeverStopped) {
   const fs::path scene = write_scene(root, "silo.json", 1);
   const std::string log = (root / "log.txt").string();
   const fs::path whole = root / "whole", killed = root / "killed";
-  const double wall = run_to_the_end({"run", scene.string(), "--out", whole.string()}, log);
+  const double wall = run_to_the_end({"run", scene.string(), "--out", whole.string(), "--threads", "1"}, log);
 
   int kills = 0, resumes = 0;
   for (int attempt = 0; attempt < 40; ++attempt) {
@@ -122,7 +122,7 @@ TEST(KillResume, SceneKilledAtManyMomentsEndsAsIfNeverStopped) {
     const bool resumable = fs::exists(killed / "manifest.json") && fs::exists(killed / "checkpoint.bin");
     std::vector<std::string> args{"run", scene.string()};
     if (resumable) args.insert(args.end(), {"--resume", killed.string(), "--threads", attempt % 2 ? "2" : "1"});
-    else args.insert(args.end(), {"--out", killed.string(), "--force"});
+    else args.insert(args.end(), {"--out", killed.string(), "--force", "--threads", "1"});
     resumes += resumable ? 1 : 0;
     const int status = wait_or_kill(start_sfrdem(args, log), wall * kill_share(attempt));
     if (status == 0) break;
@@ -158,7 +158,7 @@ TEST(KillResume, ThermoAndRunLogGrowWhileTheRunGoes) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   ::waitpid(pid, &status, 0);
-  ASSERT_EQ(WEXITSTATUS(status), 130) << read_text(log);  // stopped at t = 6 with a checkpoint
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << read_text(log);  // stopped at t = 6 with a checkpoint
   ASSERT_FALSE(thermo_while_running.empty()) << "thermo.csv had no rows while the run went";
   EXPECT_NE(run_log_while_running.find("silo '" + scene.string() + "' -> " + dir.string()), std::string::npos)
       << run_log_while_running;
