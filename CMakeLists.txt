@@ -65,7 +65,7 @@ add_subdirectory(scenarios)
 add_subdirectory(app)
 
 # `cmake --install build --prefix DIR`: the program, the libraries with their CMake package, the plot
-# scripts (scenarios/CMakeLists.txt), the presets, campaigns and studies in the layout their relative
+# scripts (scenarios/CMakeLists.txt), the examples, presets, campaigns and studies in the layout their relative
 # paths expect, and the documentation.
 install(EXPORT sfrdemTargets NAMESPACE sfrdem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sfrdem)
 include(CMakePackageConfigHelpers)
@@ -75,8 +75,8 @@ configure_package_config_file(cmake/sfrdemConfig.cmake.in ${CMAKE_BINARY_DIR}/sf
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/sfrdemConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/sfrdemConfig.cmake ${CMAKE_BINARY_DIR}/sfrdemConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sfrdem)
-install(DIRECTORY campaigns studies DESTINATION ${CMAKE_INSTALL_DATADIR}/sfrdem)
-file(GLOB SFRDEM_PRESETS RELATIVE ${CMAKE_SOURCE_DIR} scenarios/*/*.json)
+install(DIRECTORY campaigns studies examples DESTINATION ${CMAKE_INSTALL_DATADIR}/sfrdem)
+file(GLOB SFRDEM_PRESETS RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS scenarios/*/*.json)
 foreach(preset ${SFRDEM_PRESETS})
   get_filename_component(folder ${preset} DIRECTORY)
   install(FILES ${preset} DESTINATION ${CMAKE_INSTALL_DATADIR}/sfrdem/${folder})
