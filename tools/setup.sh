@@ -40,7 +40,8 @@ fi
 # the folder, so the package follows this checkout (nothing is copied).
 for python in /usr/bin/python3 "$(command -v python3)"; do
   [ -x "$python" ] || continue
-  site=$("$python" -m site --user-site)
+  # Exit status 1..3: the user's site-packages is switched off for this interpreter.
+  site=$("$python" -m site --user-site) || { echo "note: $python reads no user site-packages; add $PWD/python to PYTHONPATH"; continue; }
   mkdir -p "$site"
   echo "$PWD/python" > "$site/sfrdem.pth"
 done
