@@ -6,31 +6,22 @@
 #include "io/json_path.hpp"
 #include "scenarios/run/scene_run.hpp"
 #include "scenarios/scenario.hpp"
+#include "scenarios/usable_cores.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
-#include <algorithm>
 #include <memory>
-#include <sched.h>
-#include <thread>
 
 namespace sfrdem::app {
 namespace {
-
-// The cores this process may run on (its affinity: taskset, a Slurm allocation), not the machine's.
-int usable_cores() {
-  cpu_set_t set;
-  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
 
 struct RunArguments {
   std::string file;
   std::string out;
   std::string resume;
   double stop_at = INFINITY;
-  int threads = usable_cores();
+  int threads = scenarios::usable_cores();
   bool force = false;
 };
 

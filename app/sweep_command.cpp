@@ -16,7 +16,7 @@ const CommandRegistration registration{"sweep", [](CLI::App& program) {
   sweep->add_option("file", o->campaign_file, "campaign JSON file")->required()->check(CLI::ExistingFile);
   sweep->add_option("--out", o->out, "campaign folder (default results/<file stem>)");
   sweep->add_option("--jobs", o->jobs, "cases run at once")->check(CLI::Range(1, 1024));
-  sweep->add_option("--threads", o->threads, "threads per case (default: hardware threads / jobs, at least 1)")
+  sweep->add_option("--threads", o->threads, "threads per case (default: the cores this process may use / jobs, at least 1)")
       ->check(CLI::Range(1, 1024));
   sweep->add_option("--emit-slurm", o->slurm_dir,
                     "write the case files and a Slurm job array (sweep.slurm, submit.sh) into this folder; run nothing")

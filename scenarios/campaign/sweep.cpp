@@ -10,6 +10,7 @@
 #include "scenarios/campaign/campaign_runner.hpp"
 #include "scenarios/campaign/slurm_script.hpp"
 #include "scenarios/campaign/throughput_calibration.hpp"
+#include "scenarios/usable_cores.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -92,9 +93,9 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
       throw io::ConfigError(root, "", "holds campaign '" + previous.value("campaign", "") + "', not '" +
                                           campaign.spec.name + "': use another --out");
   }
-  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = usable_cores();
   const int jobs = std::max(1, o.jobs);
-  const int threads = o.threads > 0 ? o.threads : std::max(1, hardware / jobs);
+  const int threads = o.threads > 0 ? o.threads : std::max(1, cores / jobs);
 
   // Taken before the cases' states are read, when the folder exists: a killed sweep's cases may still
   // be writing their last checkpoint or finishing (dry runs read without it: they write nothing).
@@ -123,10 +124,10 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
   const CostEstimate cost = estimate_cost(campaign, to_run, throughput, o.slurm_dir.empty() ? jobs : 1 << 20);
   const std::string plan = describe_plan(campaign, states, cost, throughput, o.slurm_dir.empty() ? jobs : 0, threads);
   std::cout << plan;
-  if (o.slurm_dir.empty() && jobs * threads > hardware)
-    spdlog::warn("sweep: {} cases at once with {} thread{} each is more than the {} hardware threads: they will share "
+  if (o.slurm_dir.empty() && jobs * threads > cores)
+    spdlog::warn("sweep: {} cases at once with {} thread{} each is more than the {} cores this sweep may use: they will share "
                  "cores and run slower than estimated",
-                 jobs, threads, threads == 1 ? "" : "s", hardware);
+                 jobs, threads, threads == 1 ? "" : "s", cores);
   if (o.dry_run) {
     std::cout << "dry run: every case is valid; nothing was written (campaign folder would be " << root << ")\n";
     return 0;
