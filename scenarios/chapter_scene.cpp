@@ -114,6 +114,9 @@ namespace {
 // NAME.json records; a dump from elsewhere is checked only by being read.
 void check_recorded_checksum(const io::Config& config, const std::string& dump) {
   const fs::path record = fs::path(dump).replace_extension(".json");
+  if (fs::path(dump).extension() == ".json")  // the record named instead of its dump
+    config.error("packing.file", dump + " is a packing's record; name its dump, " +
+                                     fs::path(dump).replace_extension(".dump").string());
   if (!fs::exists(record)) return;
   nlohmann::json info;
   try {

@@ -10,6 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "io/csv_table.hpp"
 #include "io/engine_config.hpp"
+#include "io/json_path.hpp"
 #include "io/snapshot_file.hpp"
 #include "scenarios/chapter_scene.hpp"
 #include "scenarios/comparison/couette_comparison.hpp"
@@ -444,10 +445,14 @@ void CouetteScenario::write_results(const std::string& dir, nlohmann::json& resu
   results["comparison"] = comparison;
   write_run_report(dir, "couette", comparison, results);
   const auto& transient = results["couette"]["transient"];
-  spdlog::info("couette: half-width b = {:.3f} +- {:.3f} d (DEM, {} velocity, {} < r < {}{}); SFR {:.3f} d ({})",
-               comparison["half_width_dem"].get<double>(), comparison.value("half_width_dem_uncertainty", NAN),
+  // The error is null where the window holds too few blocks to leave any out.
+  const double b_error = io::number_at(comparison, "/half_width_dem_uncertainty");
+  spdlog::info("couette: half-width b = {:.3f} {} d (DEM, {} velocity, {} < r < {}{}); SFR {:.3f} d ({})",
+               comparison["half_width_dem"].get<double>(),
+               std::isfinite(b_error) ? fmt::format("+- {:.3f}", b_error) : std::string("(error unknown)"),
                config().text("sfr.fit_quantity"), fit_lo_, fit_hi_,
-               comparison.value("half_width_dem_uncertainty_plateau", false) ? "" : "; the error is a lower bound",
+               !std::isfinite(b_error) ? "; the window is too short to measure an error"
+               : comparison["half_width_dem_uncertainty_plateau"] == true ? "" : "; the error is a lower bound",
                comparison["half_width_sfr"].get<double>(), config().text("sfr.wall"));
   if (transient.contains("settled_after") && !transient["settled_after"].is_null())
     spdlog::info("couette: b(t) in {:.0f} tau blocks settles after {:.0f} tau of shear (MSER){}; the window starts at {:.0f} tau",

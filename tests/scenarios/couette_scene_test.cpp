@@ -134,3 +134,25 @@ TEST(CouettePour, AWedgeFillsInToItsFillRadiusAtTheRingsRatePerArea) {
 
 }  // namespace
 }  // namespace sfrdem::testing
+
+namespace sfrdem::testing {
+namespace {
+
+// A window of one pair of frames leaves the blocked jackknife nothing to leave out: the run still
+// ends with its half-width, and its error is reported as unknown (null), not as a failed run.
+TEST(CouetteShortWindow, AWindowTooShortForAnErrorStillEndsWithItsHalfWidth) {
+  nlohmann::json scene = tiny_couette();
+  scene["shear"]["duration"] = 1;
+  scene["measure"]["window_start"] = 0.5;
+  scene["measure"]["window_end"] = 1;
+  scene["measure"].erase("blocks");
+  scene["output"] = {{"checkpoint_every", 0}};
+  SceneOutcome out;
+  ASSERT_NO_THROW(out = run_scene(scene, fresh_folder("couette-short-window")));
+  const auto& comparison = out.manifest["results"]["comparison"];
+  EXPECT_TRUE(comparison["half_width_dem"].is_number());
+  EXPECT_TRUE(comparison["half_width_dem_uncertainty"].is_null());
+}
+
+}  // namespace
+}  // namespace sfrdem::testing

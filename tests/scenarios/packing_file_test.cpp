@@ -26,6 +26,14 @@ TEST(PackingFile, ADamagedPackingIsRefusedByItsRecordedChecksum) {
   const auto good = run_sfrdem({"run", scene, "--out", root + "/good", "--stop-at", "0.01"});
   EXPECT_EQ(good.exit_code, 130) << good.output;
 
+  // The record named where its dump belongs is refused with the dump's name.
+  reader["packing"]["file"] = "maker/packing.json";
+  const auto record = run_sfrdem({"run", write_json_file(root, "record.json", reader), "--out", root + "/record"});
+  EXPECT_EQ(record.exit_code, 2) << record.output;
+  EXPECT_NE(record.output.find("record.json: packing.file: " + root + "/maker/packing.json is a packing's record; name its dump, " + dump),
+            std::string::npos) << record.output;
+  EXPECT_FALSE(fs::exists(root + "/record"));
+
   // One digit changed in a position keeps the file a valid LAMMPS dump: only the checksum can tell.
   std::string text = read_text(dump);
   const std::size_t at = text.rfind("ITEM: ATOMS");
