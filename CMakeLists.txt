@@ -38,14 +38,6 @@ if(SFRDEM_SANITIZE)
   target_link_options(sfrdem_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
-# The git revision goes into every manifest so that a result can be traced to its code.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SFRDEM_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT SFRDEM_GIT_REVISION)
-  set(SFRDEM_GIT_REVISION "unknown")
-endif()
-
 include(GNUInstallDirs)
 # A library of the installed package, sfrdem::<folder>, with its headers under include/sfrdem/<folder>
 # (included as "<folder>/name.hpp", as inside the project).

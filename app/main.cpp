@@ -1,5 +1,6 @@
 // sfrdem: the command-line program. Sub-commands register themselves (app/command.hpp).
 #include "app/command.hpp"
+#include "app/git_revision.hpp"
 #include "engine/cpu_path.hpp"
 #include "engine/health_check.hpp"
 #include "io/config_error.hpp"
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
   for (const sfrdem::CpuPath p : sfrdem::available_cpu_paths())
     paths += std::string(paths.empty() ? "" : ", ") + sfrdem::cpu_path_name(p);
   const char* path = sfrdem::cpu_path_name(sfrdem::resolve_cpu_path(sfrdem::CpuPath::automatic));
-  program.set_version_flag("--version", std::string("sfrdem ") + SFRDEM_VERSION + " (" + SFRDEM_GIT_REVISION +
+  program.set_version_flag("--version", std::string("sfrdem ") + SFRDEM_VERSION + " (" + sfrdem::app::git_revision() +
                                             ")\ncpu path: " + path + " (this build and CPU have " + paths +
                                             ")\nplot scripts: " + sfrdem::scenarios::scripts_dir());
   program.require_subcommand(1);

@@ -3,6 +3,7 @@
 // so that another engine's run is measured like for like (dumps need id and x y z; times are timestep
 // times the scene's time.dt).
 #include "app/command.hpp"
+#include "app/git_revision.hpp"
 #include "app/recorded_outcome.hpp"
 #include "io/config_error.hpp"
 #include "io/results_folder.hpp"
@@ -34,7 +35,7 @@ void measure(const MeasureArguments& a) {
   const auto lock = io::prepare_locked_results_folder(out, a.force);
   scenarios::RunOptions options;
   options.output_dir = out;
-  options.build = {SFRDEM_VERSION, SFRDEM_GIT_REVISION};
+  options.build = {SFRDEM_VERSION, sfrdem::app::git_revision()};
   options.input_file = a.scene;
   io::Manifest manifest(out, options.build, a.scene, scene.config.json());
   manifest.data()["frames"] = a.frames;

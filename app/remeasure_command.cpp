@@ -1,6 +1,7 @@
 // sfrdem remeasure RUN_DIR [--out DIR] [--set KEY=VALUE ...] [--force]: measure a finished run again
 // from its snapshot files, with another window, other bins or other SFR settings, into a new folder.
 #include "app/command.hpp"
+#include "app/git_revision.hpp"
 #include "app/recorded_outcome.hpp"
 #include "io/config_error.hpp"
 #include "io/results_folder.hpp"
@@ -58,7 +59,7 @@ void remeasure(const RemeasureArguments& a) {
   const auto lock = io::prepare_locked_results_folder(out, a.force);
   scenarios::RunOptions options;
   options.output_dir = out;
-  options.build = {SFRDEM_VERSION, SFRDEM_GIT_REVISION};
+  options.build = {SFRDEM_VERSION, sfrdem::app::git_revision()};
   options.input_file = manifest_file;
   io::Manifest manifest(out, options.build, manifest_file, scene.config.json());
   manifest.data()["remeasure_settings"] = a.settings;

@@ -1,5 +1,6 @@
 // sfrdem run FILE.json [--out DIR] [--threads N] [--force]
 #include "app/command.hpp"
+#include "app/git_revision.hpp"
 #include "app/recorded_outcome.hpp"
 #include "io/atomic_file.hpp"
 #include "io/folder_lock.hpp"
@@ -58,7 +59,7 @@ void run_scene(const RunArguments& a) {
   options.threads = a.threads;
   options.resume = resume;
   options.stop_at = a.stop_at;
-  options.build = {SFRDEM_VERSION, SFRDEM_GIT_REVISION};
+  options.build = {SFRDEM_VERSION, sfrdem::app::git_revision()};
   options.input_file = a.file;
   io::Manifest manifest(out, options.build, a.file, scene.config.json());
   if (resume) {

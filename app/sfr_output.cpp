@@ -1,4 +1,5 @@
 #include "app/sfr_output.hpp"
+#include "app/git_revision.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -19,7 +20,7 @@ std::string csv_number(double value) {
 }
 
 nlohmann::ordered_json build_info() {
-  return {{"program", "sfrdem"}, {"version", SFRDEM_VERSION}, {"git_revision", SFRDEM_GIT_REVISION}};
+  return {{"program", "sfrdem"}, {"version", SFRDEM_VERSION}, {"git_revision", sfrdem::app::git_revision()}};
 }
 
 }  // namespace
