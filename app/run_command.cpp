@@ -42,7 +42,8 @@ void run_scene(const RunArguments& a) {
     const auto previous = io::Manifest::read(out);
     if (previous.value("status", "") == "finished")
       throw io::ConfigError(out, "", "holds a finished run: nothing to resume");
-    if (const auto keys = io::differing_paths_text(previous.value("inputs", nlohmann::json()), scene.config.json());
+    if (const auto keys = io::differing_paths_text(
+            scenarios::recorded_inputs_as_read_now(previous.value("inputs", nlohmann::json())), scene.config.json());
         !keys.empty())
       throw io::ConfigError(a.file, "", "its inputs differ from those of the run in " + out + " (at " + keys +
                                             "): cannot resume it");

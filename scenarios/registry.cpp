@@ -58,6 +58,21 @@ LoadedScene load_scene(const nlohmann::json& input, const std::string& file) {
 
 LoadedScene load_scene_file(const std::string& file) { return load_scene(io::read_json_file(file), file); }
 
+nlohmann::json recorded_inputs_as_read_now(const nlohmann::json& recorded) {
+  if (!recorded.is_object() || !recorded.contains("scenario") || !recorded["scenario"].is_string()) return recorded;
+  const ScenarioType* type = ScenarioRegistry::find(recorded["scenario"].get<std::string>());
+  if (!type) return recorded;
+  nlohmann::json rest = recorded;
+  rest.erase("scenario");
+  try {
+    nlohmann::json resolved = type->schema().resolve(rest, "recorded inputs");
+    resolved["scenario"] = recorded["scenario"];
+    return resolved;
+  } catch (const io::ConfigError&) {
+    return recorded;
+  }
+}
+
 void Scenario::remeasure(const std::string& run_dir, const nlohmann::json&, const RunOptions&, io::Manifest&) {
   throw std::runtime_error(run_dir + ": this scene keeps no snapshots to measure again");
 }

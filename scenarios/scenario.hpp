@@ -86,4 +86,11 @@ struct LoadedScene {
 LoadedScene load_scene(const nlohmann::json& input, const std::string& file);
 LoadedScene load_scene_file(const std::string& file);
 
+// The inputs a run recorded (complete, as the build that wrote them knew its keys), resolved as this
+// build resolves a scene: a key added since takes its default. A run started by an older build so
+// compares equal to the same scene now unless a key it ran with has another value or is no longer
+// known; a key added since must default to what older builds did. Inputs this build cannot resolve
+// (a key removed since, another scene) come back unchanged, and so compare unequal.
+nlohmann::json recorded_inputs_as_read_now(const nlohmann::json& recorded);
+
 }  // namespace sfrdem::scenarios

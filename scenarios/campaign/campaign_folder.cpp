@@ -5,6 +5,7 @@
 #include "io/json_path.hpp"
 #include "io/results_folder.hpp"
 #include "scenarios/run/scene_run.hpp"
+#include "scenarios/scenario.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -24,7 +25,7 @@ CaseStatus read_case_status(const CampaignLayout& layout, const CampaignCase& c)
     return s;
   }
   const json manifest = io::Manifest::read(dir);
-  const json inputs = manifest.value("inputs", json());
+  const json inputs = recorded_inputs_as_read_now(manifest.value("inputs", json()));
   if (inputs != c.scene)
     throw io::ConfigError(dir, "", "holds a run of case '" + c.id + "' with other inputs (they differ at " +
                                        io::differing_paths_text(inputs, c.scene) +

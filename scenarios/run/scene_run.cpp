@@ -6,6 +6,7 @@
 #include "measure/profile_serialization.hpp"
 #include "scenarios/progress.hpp"
 #include "scenarios/run/interrupt.hpp"
+#include "scenarios/scenario.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -67,7 +68,7 @@ std::istringstream open_checkpoint(const std::string& path, const nlohmann::json
     if (length > size) throw std::runtime_error("its inputs' length exceeds the file");
     std::string text(static_cast<std::size_t>(length), '\0');
     in.read(text.data(), static_cast<std::streamsize>(length));
-    written = nlohmann::json::parse(text);
+    written = recorded_inputs_as_read_now(nlohmann::json::parse(text));
   } catch (const std::exception& e) {
     throw io::ConfigError(path, "", std::string("does not hold the inputs it was written for: ") + e.what());
   }

@@ -72,6 +72,39 @@ TEST(CheckpointFile, DamagedShortForeignAndMismatchedCheckpointsAreRefused) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
+// A run begun by an older build recorded no value for the keys added since: it resumes if the scene
+// leaves them at their defaults (what the older build did), and not if it sets one otherwise.
+TEST(CheckpointFile, ARunRecordedWithoutKeysAddedSinceResumesWhereTheyKeepTheirDefaults) {
+  const std::string root = fresh_folder("checkpoint-older-build");
+  auto older = [&](const std::string& name) {
+    const StoppedRun run = stopped_run(root, name, quick_silo());
+    nlohmann::json manifest = read_json(run.dir + "/manifest.json");
+    EXPECT_EQ(manifest["inputs"]["output"]["compress"], false);
+    manifest["inputs"]["output"].erase("compress");
+    put(run.dir + "/manifest.json", manifest.dump(2));
+    return run;
+  };
+  const StoppedRun same = older("same");
+  const auto resumed = run_sfrdem({"run", same.scene, "--resume", same.dir});
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
+
+  const StoppedRun other = older("other");
+  auto compressed = quick_silo();
+  compressed["output"]["compress"] = true;
+  const auto refused = run_sfrdem({"run", write_json_file(root, "compressed.json", compressed), "--resume", other.dir});
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("(at output.compress)"), std::string::npos) << refused.output;
+
+  // A key this build no longer knows cannot be read as it was meant: refused, named.
+  nlohmann::json manifest = read_json(other.dir + "/manifest.json");
+  manifest["inputs"]["output"]["compress"] = false;
+  manifest["inputs"]["output"]["retired_option"] = 3;
+  put(other.dir + "/manifest.json", manifest.dump(2));
+  const auto unknown = run_sfrdem({"run", other.scene, "--resume", other.dir});
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("(at output.retired_option)"), std::string::npos) << unknown.output;
+}
+
 TEST(CheckpointFile, ASecondRunOnALiveFolderIsRefused) {
   const std::string root = fresh_folder("checkpoint-lock");
   auto scene = quick_silo();

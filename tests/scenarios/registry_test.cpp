@@ -35,6 +35,20 @@ TEST(Registry, EverySchemaKeyHasDocumentationAndADefaultOrIsRequired) {
   }
 }
 
+// A run's recorded inputs are already resolved: read again they are the same, so a run this build
+// began always resumes. Checked on every shipped scene.
+TEST(Registry, RecordedInputsReadAgainAreUnchanged) {
+  int scenes = 0;
+  for (const auto& folder : std::filesystem::directory_iterator(std::string(SFRDEM_SOURCE_DIR) + "/scenarios")) {
+    const auto file = folder.path() / "fast.json";
+    if (!std::filesystem::exists(file)) continue;
+    const nlohmann::json recorded = scenarios::load_scene_file(file.string()).config.json();
+    EXPECT_EQ(scenarios::recorded_inputs_as_read_now(recorded), recorded) << file;
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 2);
+}
+
 // One bad input: it must be refused with the file, the JSON path and a reason.
 void expect_refused(nlohmann::json scene, const std::string& path, const std::string& reason_part) {
   try {
