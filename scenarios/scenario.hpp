@@ -5,6 +5,7 @@
 #include "io/config.hpp"
 #include "io/results_folder.hpp"
 #include "io/schema.hpp"
+#include "scenarios/scene_reporting.hpp"
 
 #include <cmath>
 #include <functional>
@@ -63,6 +64,8 @@ struct ScenarioType {
   // Keys that shape a poured packing only; a case that takes a shared packing from a file sets them
   // to null (they would be refused beside packing.method "file").
   std::vector<std::string> pour_only_keys = {};
+  // What its finished runs tell campaigns and studies.
+  SceneReporting reporting = {};
 };
 
 class ScenarioRegistry {

@@ -9,17 +9,15 @@
 
 namespace sfrdem::scenarios::campaign {
 
-// The headline metrics of a finished case, read from its manifest (results.comparison, results.couette
-// or results.silo, packing and cost). Couette: the half-widths (DEM with block errors, SFR H1/H2/raw,
-// both fitted quantities); silo: the W^2(z) slope and intercept (DEM with errors, SFR, theory), the
-// widths per height and the flow rate. Other scenes: their results as they are.
-nlohmann::json case_metrics(const std::string& scenario, const nlohmann::json& case_manifest);
+// The metrics of a finished case, read from its manifest: what its scene reports
+// (scenarios/scene_reporting.hpp; the results as they are for a scene that says nothing), with the
+// packing and the cost.
+nlohmann::json case_metrics(const ScenarioType& type, const nlohmann::json& case_manifest);
 
-// "b = 2.31 +- 0.05 d (DEM, linear), SFR 2.40 d (H1)" or "W^2 slope 3.8 +- 0.2 d (SFR 4.0 d)".
-std::string headline(const std::string& scenario, const nlohmann::json& metrics);
+// The scene's one-line headline of those metrics: "b = 2.31 +- 0.05 d (DEM, linear), SFR 2.40 d (H1)".
+std::string headline(const ScenarioType& type, const nlohmann::json& metrics);
 
-// What the campaign studies, from the keys it varies: "friction", "shear_rate", "radius" (Couette),
-// "silo_width" (every silo campaign).
+// What the campaign studies, by its scene, from the keys it varies ("friction", "silo_width").
 std::vector<std::string> studies(const Campaign& campaign);
 
 // campaign.json: the campaign, and per case its id, parameters, status, folder, packing, metrics.

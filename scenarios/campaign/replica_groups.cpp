@@ -18,20 +18,6 @@ namespace {
 
 json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(); }
 
-// The headline observables a scene's cases report: (name, value pointer, error pointer) in metrics.
-std::vector<std::pair<std::string, std::pair<std::string, std::string>>> observables(const std::string& scenario) {
-  if (scenario == "couette")
-    return {{"half_width", {"/half_width_dem", "/half_width_dem_uncertainty"}},
-            {"near_wall_velocity", {"/near_wall_velocity/dem", "/near_wall_velocity/dem_uncertainty"}}};
-  if (scenario == "silo")
-    return {{"width2_slope", {"/width2_slope/dem", "/width2_slope/dem_uncertainty"}},
-            {"width2_intercept", {"/width2_intercept/dem", "/width2_intercept/dem_uncertainty"}},
-            {"flow_rate", {"/flow_rate/rate", "/flow_rate/uncertainty"}},
-            {"gaussian_variance_10", {"/gaussian_variance_at/10/dem", "/gaussian_variance_at/10/dem_uncertainty"}},
-            {"gaussian_variance_30", {"/gaussian_variance_at/30/dem", "/gaussian_variance_at/30/dem_uncertainty"}}};
-  return {};
-}
-
 json combined(const std::vector<double>& values, const std::vector<double>& errors) {
   try {
     const measure::ReplicaEstimate e = measure::combine_replicas(values, errors);
@@ -49,7 +35,7 @@ json combined(const std::vector<double>& values, const std::vector<double>& erro
 
 }  // namespace
 
-json replica_groups(const std::string& scenario, const json& results) {
+json replica_groups(const std::vector<ReportedObservable>& observables, const json& results) {
   json groups = json::array();
   for (const auto& kase : results["cases"]) {
     json parameters = kase["parameters"];
@@ -62,15 +48,15 @@ json replica_groups(const std::string& scenario, const json& results) {
     (*group)["cases"].push_back(kase["id"]);
   }
   for (auto& group : groups) {
-    for (const auto& [name, where] : observables(scenario)) {
+    for (const ReportedObservable& o : observables) {
       std::vector<double> values, errors;
       for (const auto& kase : results["cases"])
         if (kase["status"] == "finished" &&
             std::find(group["cases"].begin(), group["cases"].end(), kase["id"]) != group["cases"].end()) {
-          values.push_back(io::number_at(kase["metrics"], where.first));
-          errors.push_back(io::number_at(kase["metrics"], where.second));
+          values.push_back(io::number_at(kase["metrics"], o.value));
+          errors.push_back(io::number_at(kase["metrics"], o.error));
         }
-      group["observables"][name] = combined(values, errors);
+      group["observables"][o.key] = combined(values, errors);
     }
   }
   return groups;

@@ -4,6 +4,8 @@
 // the mean, its error from the runs' own errors scaled up by the Birge ratio where they scatter more,
 // and the chi^2 check of those errors), and across the combined cases the campaign's trend is fitted
 // with its error (the half-width against friction, db/dmu_c).
+#include "scenarios/scene_reporting.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -12,7 +14,7 @@ namespace sfrdem::scenarios::campaign {
 
 // campaign.json's "replica_groups": per group its parameters (all but the seed), its cases, and per
 // headline observable of the scene the combined value. `results` is collect_campaign_results's.
-nlohmann::json replica_groups(const std::string& scenario, const nlohmann::json& results);
+nlohmann::json replica_groups(const std::vector<ReportedObservable>& observables, const nlohmann::json& results);
 
 // The weighted line of a combined observable against a varied parameter over the groups: slope and
 // intercept with errors, chi^2, dof, Birge ratio, p. Null when fewer than two groups have a value.

@@ -16,6 +16,7 @@
 #include "scenarios/comparison/couette_comparison.hpp"
 #include "scenarios/comparison/run_report.hpp"
 #include "scenarios/comparison/sfr_settings.hpp"
+#include "scenarios/couette/couette_reporting.hpp"
 #include "scenarios/scene_schema.hpp"
 #include "sfr/profile_fits.hpp"
 
@@ -483,6 +484,7 @@ const ScenarioRegistration registration{{
     },
     {"shear.", "measure.", "sfr.", "output."},
     {"geometry.fill_inner_radius"},
+    couette_reporting(),
 }};
 
 }  // namespace

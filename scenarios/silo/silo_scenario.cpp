@@ -17,6 +17,7 @@
 #include "scenarios/comparison/silo_comparison.hpp"
 #include "scenarios/packing/sphere_placer.hpp"
 #include "scenarios/scene_schema.hpp"
+#include "scenarios/silo/silo_reporting.hpp"
 #include "sfr/profile_fits.hpp"
 
 #include <fmt/format.h>
@@ -389,6 +390,8 @@ const ScenarioRegistration registration{{
              fill * 0.5 * n / dt + 0.9 * c.number("drain.duration") * n / dt;
     },
     {"drain.", "measure.", "sfr.", "output."},
+    {},
+    silo_reporting(),
 }};
 
 }  // namespace

@@ -28,7 +28,7 @@ Measurement measurement(const json& metrics, const std::string& value, const std
   return {io::number_at(metrics, value), io::number_at(metrics, uncertainty)};
 }
 
-VariantResult variant_result(const StudyVariant& v, const json& entry, const std::string& scenario) {
+VariantResult variant_result(const StudyVariant& v, const json& entry, const SceneReporting& reporting) {
   VariantResult r;
   r.name = v.name;
   r.knob = v.knob;
@@ -41,18 +41,8 @@ VariantResult variant_result(const StudyVariant& v, const json& entry, const std
   r.cpu_seconds = io::number_at(m, "/cost/cpu_seconds");
   r.particle_steps = io::number_at(m, "/cost/particle_steps");
   r.bytes_per_particle = io::number_at(m, "/cost/bytes_per_particle");
-  if (scenario == "couette") {
-    r.observed["half_width"] = measurement(m, "/half_width_dem", "/half_width_dem_uncertainty");
-    r.observed["near_wall_velocity"] = measurement(m, "/near_wall_velocity/dem", "/near_wall_velocity/dem_uncertainty");
-    r.particles = io::number_at(m, "/cell/mobile") + io::number_at(m, "/cell/driven") + io::number_at(m, "/cell/frozen");
-  } else {
-    r.observed["width2_slope"] = measurement(m, "/width2_slope/dem", "/width2_slope/dem_uncertainty");
-    r.observed["width2_intercept"] = measurement(m, "/width2_intercept/dem", "/width2_intercept/dem_uncertainty");
-    r.observed["flow_rate"] = measurement(m, "/flow_rate/rate", "/flow_rate/uncertainty");
-    r.observed["gaussian_variance_10"] = measurement(m, "/gaussian_variance_at/10/dem", "/gaussian_variance_at/10/dem_uncertainty");
-    r.observed["gaussian_variance_30"] = measurement(m, "/gaussian_variance_at/30/dem", "/gaussian_variance_at/30/dem_uncertainty");
-    r.particles = io::number_at(m, "/packing/particles");
-  }
+  for (const ReportedObservable& o : reporting.observables) r.observed[o.key] = measurement(m, o.value, o.error);
+  if (reporting.particles) r.particles = reporting.particles(m);
   return r;
 }
 
@@ -156,8 +146,8 @@ int run_speed_accuracy(const SpeedAccuracyOptions& o) {
   std::vector<VariantResult> variants;
   for (const auto& v : spec.variants)
     for (const auto& entry : results["cases"])
-      if (entry["id"] == v.name) variants.push_back(variant_result(v, entry, scenario));
-  const auto observables = observables_of(scenario);
+      if (entry["id"] == v.name) variants.push_back(variant_result(v, entry, expanded.type->reporting));
+  const auto& observables = expanded.type->reporting.observables;
   const StudyAssessment assessment = assess_variants(variants, kReferenceVariant, observables, spec.significance);
 
   json out = assessment_json(assessment, observables);

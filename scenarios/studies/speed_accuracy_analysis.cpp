@@ -45,16 +45,6 @@ double inflation_from_replicas(const std::vector<Measurement>& runs) {
 
 }  // namespace
 
-std::vector<Observable> observables_of(const std::string& scenario) {
-  if (scenario == "couette")
-    return {{"half_width", "half-width b", "d"}, {"near_wall_velocity", "mean v/v_w within 2 d of the band", ""}};
-  return {{"width2_slope", "W^2(z) slope", "d"},
-          {"width2_intercept", "W^2(z) intercept", "d^2"},
-          {"flow_rate", "flow rate", "1/tau"},
-          {"gaussian_variance_10", "Gaussian variance at z = 10 d", "d^2"},
-          {"gaussian_variance_30", "Gaussian variance at z = 30 d", "d^2"}};
-}
-
 StudyAssessment assess_variants(const std::vector<VariantResult>& variants, const std::string& reference,
                                 const std::vector<Observable>& observables, double k) {
   StudyAssessment out;

@@ -9,6 +9,8 @@
 // (variants with knob "replica": the reference with another seed) measure the run-to-run scatter
 // directly; where it exceeds the block errors, every uncertainty of that observable is scaled up by
 // the ratio (never down).
+#include "scenarios/scene_reporting.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -18,15 +20,8 @@
 
 namespace sfrdem::scenarios {
 
-struct Observable {
-  std::string key;    // "half_width", "width2_slope", ...
-  std::string label;  // for the chart
-  std::string unit;
-};
-
-// What the study measures in each scene: Couette b and the near-wall velocity; silo W^2(z) slope,
-// intercept and the flow rate.
-std::vector<Observable> observables_of(const std::string& scenario);
+// What the study judges: the observables the scene reports (scenarios/scene_reporting.hpp).
+using Observable = ReportedObservable;
 
 struct Measurement {
   double value = NAN;

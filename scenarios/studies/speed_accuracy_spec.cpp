@@ -155,10 +155,15 @@ SpeedAccuracySpec read_speed_accuracy_file(const std::string& file, bool full) {
   spec.description = spec.campaign.description;
   spec.campaign.share_packings = false;  // every variant builds its own packing, from the same seed
   const std::string scenario = spec.campaign.base.value("scenario", "");
-  if (scenario != "couette" && scenario != "silo")
+  const ScenarioType* type = ScenarioRegistry::find(scenario);
+  if (!type || type->reporting.observables.empty()) {
+    std::string judged;
+    for (const ScenarioType* t : ScenarioRegistry::all())
+      if (!t->reporting.observables.empty()) judged += (judged.empty() ? "" : ", ") + t->name;
     throw io::ConfigError(spec.campaign.base_file, spec.campaign.base_where.empty() ? "scenario" : "base.scenario",
-                          "the study measures the Couette half-width or the silo's widths and flow rate: scenario '" +
-                              scenario + "' has neither (use couette or silo)");
+                          "the study judges the observables a scene reports, and scenario '" + scenario +
+                              "' reports none (use one of: " + judged + ")");
+  }
   // Every variant starts from the same seed, so that they differ by their knob and not by their packing.
   if (!spec.campaign.base.contains("seed")) spec.campaign.base["seed"] = 1;
 

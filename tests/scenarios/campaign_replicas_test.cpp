@@ -3,6 +3,7 @@
 // synthetic cases (b = 1 + 0.1 mu_c, replicas scattering by their stated errors) the trend recovers
 // its slope within its error at the stated rate.
 #include "scenarios/campaign/replica_groups.hpp"
+#include "scenarios/scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,11 @@ namespace sfrdem::scenarios::campaign {
 namespace {
 
 using nlohmann::json;
+
+// The Couette scene's own observables, as its registration reports them.
+const std::vector<ReportedObservable>& couette_observables() {
+  return ScenarioRegistry::find("couette")->reporting.observables;
+}
 
 json synthetic_results(std::mt19937_64& rng, double error, int replicas) {
   std::normal_distribution<double> normal;
@@ -32,7 +38,7 @@ TEST(CampaignReplicas, CasesDifferingOnlyBySeedAreCombined) {
   std::mt19937_64 rng(1);
   json results = synthetic_results(rng, 0.01, 3);
   results["cases"][1]["status"] = "failed: physics failure";  // left out of its group's value
-  const json groups = replica_groups("couette", results);
+  const json groups = replica_groups(couette_observables(), results);
   ASSERT_EQ(groups.size(), 5u);
   EXPECT_EQ(groups[0]["parameters"], json({{"contact.mu", 0.1}}));
   EXPECT_EQ(groups[0]["cases"].size(), 3u);
@@ -55,7 +61,7 @@ TEST(CampaignReplicas, TheFrictionTrendRecoversItsSlopeAtTheStatedRate) {
   int covered = 0;
   const int campaigns = 1000;
   for (int k = 0; k < campaigns; ++k) {
-    const json t = trend(replica_groups("couette", synthetic_results(rng, 0.01, 3)), "contact.mu", "half_width");
+    const json t = trend(replica_groups(couette_observables(), synthetic_results(rng, 0.01, 3)), "contact.mu", "half_width");
     ASSERT_EQ(t["points"], 5);
     covered += std::abs(t["slope"].get<double>() - 0.1) < t["slope_uncertainty"].get<double>();
   }
@@ -64,7 +70,7 @@ TEST(CampaignReplicas, TheFrictionTrendRecoversItsSlopeAtTheStatedRate) {
 
 TEST(CampaignReplicas, ExactCasesGiveTheExactTrend) {
   std::mt19937_64 rng(3);
-  const json t = trend(replica_groups("couette", synthetic_results(rng, 1e-12, 2)), "contact.mu", "half_width");
+  const json t = trend(replica_groups(couette_observables(), synthetic_results(rng, 1e-12, 2)), "contact.mu", "half_width");
   EXPECT_NEAR(t["slope"].get<double>(), 0.1, 1e-9);
   EXPECT_NEAR(t["intercept"].get<double>(), 1.0, 1e-9);
   EXPECT_TRUE(trend(json::array(), "contact.mu", "half_width").is_null());

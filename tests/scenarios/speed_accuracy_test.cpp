@@ -100,7 +100,7 @@ scenarios::VariantResult unfinished(scenarios::VariantResult v) {
 
 // Reference b = 2.00 +- 0.05. k = 2 combined standard errors is 2 sqrt(2) 0.05 = 0.141.
 TEST(SpeedAccuracyJudgement, ErrorsCountOnlyBeyondTheCombinedUncertainty) {
-  const std::vector<scenarios::Observable> obs{{"half_width", "b", "d"}};
+  const std::vector<scenarios::Observable> obs{{"half_width", "b", "d", "/half_width_dem", "/half_width_dem_uncertainty"}};
   const auto a = scenarios::assess_variants({variant("reference", 2.0, 0.05, 100), variant("close", 2.10, 0.05, 50),
                                              variant("off", 2.50, 0.05, 10), variant("cheap-close", 1.95, 0.05, 20),
                                              unfinished(variant("unfinished", 2.0, 0.05, 1))},
@@ -132,7 +132,7 @@ TEST(SpeedAccuracyJudgement, ErrorsCountOnlyBeyondTheCombinedUncertainty) {
 // Replicas scattered by 0.3 against block errors of 0.05 make every uncertainty 6 times larger, and
 // the variant 0.5 off is then within 2 combined standard errors (2 sqrt(2) 0.3 = 0.85).
 TEST(SpeedAccuracyJudgement, ReplicasScaleUpUncertaintiesThatAreTooSmall) {
-  const std::vector<scenarios::Observable> obs{{"half_width", "b", "d"}};
+  const std::vector<scenarios::Observable> obs{{"half_width", "b", "d", "/half_width_dem", "/half_width_dem_uncertainty"}};
   auto replica = [](const std::string& name, double b) {
     auto v = variant(name, b, 0.05, 100);
     v.knob = scenarios::kReplicaKnob;
@@ -155,7 +155,7 @@ TEST(SpeedAccuracyJudgement, ReplicasScaleUpUncertaintiesThatAreTooSmall) {
 }
 
 TEST(SpeedAccuracyJudgement, NothingIsJudgedWithoutTheReference) {
-  const std::vector<scenarios::Observable> obs{{"half_width", "b", "d"}};
+  const std::vector<scenarios::Observable> obs{{"half_width", "b", "d", "/half_width_dem", "/half_width_dem_uncertainty"}};
   const auto a = scenarios::assess_variants(
       {unfinished(variant("reference", 2.0, 0.05, 100)), variant("close", 2.1, 0.05, 50)}, "reference", obs, 2.0);
   EXPECT_TRUE(a.cheapest_faithful.empty());
@@ -185,7 +185,7 @@ TEST(SpeedAccuracyInput, BadStudiesAreRefusedAtTheirKey) {
       {"bad-value", study(json::parse(R"([{"name": "a", "knob": "x", "contact.mu": -1}])")),
        "variants[0][\"contact.mu\"]", "variant 'a'"},
       {"box", json{{"study", "t"}, {"base", {{"scenario", "box"}}}, {"variants", json::array()}}, "base.scenario",
-       "couette or silo"},
+       "scenario 'box' reports none (use one of: couette, silo)"},
   };
   const std::string dir = fresh_folder("speed-accuracy-input");
   for (const auto& c : cases) {

@@ -1,0 +1,153 @@
+#include "scenarios/couette/couette_reporting.hpp"
+
+#include "io/config.hpp"
+#include "io/json_path.hpp"
+#include "scenarios/comparison/sfr_settings.hpp"
+#include "sfr/couette_prediction.hpp"
+#include "sfr/parse_option.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace sfrdem::scenarios {
+
+using nlohmann::json;
+
+namespace {
+
+json metrics(const json& results, const json& inputs) {
+  if (!results.contains("comparison")) return results;
+  const json& c = results["comparison"];
+  json m;
+  m["fitted_quantity"] = value_at(c, "/fitted_quantity");
+  m["fit_window"] = value_at(c, "/fit_window");
+  m["half_width_dem"] = value_at(c, "/half_width_dem");
+  m["half_width_dem_uncertainty"] = value_at(c, "/half_width_dem_uncertainty");
+  m["half_width_dem_uncertainty_plateau"] = value_at(c, "/half_width_dem_uncertainty_plateau");
+  m["near_wall_velocity"] = {{"dem", value_at(c, "/dem/near_wall_velocity/value")},
+                             {"dem_uncertainty", value_at(c, "/dem/near_wall_velocity/uncertainty")}};
+  m["transient"] = value_at(results, "/couette/transient");
+  m["half_width_sfr"] = value_at(c, "/half_width_sfr");
+  for (const char* q : {"linear", "angular"}) {
+    const std::string dem = std::string("/dem/half_width/") + q, sfr = std::string("/sfr/half_width/") + q;
+    m["half_width"][q] = {{"dem", value_at(c, dem + "/half_width")},
+                          {"dem_uncertainty", value_at(c, dem + "/uncertainty")},
+                          {"sfr_H1", value_at(c, sfr + "/H1")},
+                          {"sfr_H2", value_at(c, sfr + "/H2")},
+                          {"sfr_raw", value_at(c, sfr + "/raw")}};
+  }
+  m["log_shape_error"] = value_at(c, "/log_shape_error");
+  m["flat_stretch"] = {{"dem", value_at(c, "/dem/flat_stretch")}, {"H1", value_at(c, "/sfr/flat_stretch/H1")},
+                       {"H2", value_at(c, "/sfr/flat_stretch/H2")}};
+  m["cell"] = {{"inner_radius", value_at(inputs, "/geometry/inner_radius")},
+               {"outer_radius", value_at(inputs, "/geometry/outer_radius")},
+               {"angular_velocity", value_at(inputs, "/shear/angular_velocity")},
+               {"mu", value_at(inputs, "/contact/mu")},
+               {"wedge_angle", value_at(inputs, "/geometry/wedge_angle")},
+               {"mobile", value_at(results, "/couette/mobile")},
+               {"driven", value_at(results, "/couette/driven")},
+               {"frozen", value_at(results, "/couette/frozen")}};
+  return m;
+}
+
+std::string headline(const json& m) {
+  const json q = value_at(m, "/fitted_quantity");
+  const std::string quantity = q.is_string() ? q.get<std::string>() : "linear";
+  return fmt::format("b = {} (DEM, {}), SFR {} (H1) / {} (H2)",
+                     value_with_error(io::number_at(m, "/half_width_dem"), io::number_at(m, "/half_width_dem_uncertainty"), " d"),
+                     quantity, value_with_error(io::number_at(m, "/half_width/" + quantity + "/sfr_H1"), NAN, " d"),
+                     value_with_error(io::number_at(m, "/half_width/" + quantity + "/sfr_H2"), NAN, " d"));
+}
+
+std::vector<std::string> studies(const std::vector<std::string>& varied) {
+  auto varies = [&](const std::string& key) { return std::find(varied.begin(), varied.end(), key) != varied.end(); };
+  std::vector<std::string> out;
+  if (varies("contact.mu")) out.push_back("friction");
+  if (varies("shear.angular_velocity")) out.push_back("shear_rate");
+  if (varies("geometry.inner_radius") || varies("geometry.outer_radius")) out.push_back("radius");
+  return out;
+}
+
+double or_default(const io::Config& c, const std::string& key, double fallback) {
+  return c.is_null(key) ? fallback : c.number(key);
+}
+
+json nan_as_null(double x) { return std::isfinite(x) ? json(x) : json(); }
+
+}  // namespace
+
+json couette_sfr_reference(const std::vector<ReportedCase>& cases, const std::string& campaign_file) {
+  json out = json::array();
+  std::map<std::string, std::size_t> cell_index;
+  for (const auto& k : cases) {
+    const io::Config c(k.scene, campaign_file);
+    sfr::CouetteParams base;
+    base.r_in = c.number("geometry.inner_radius");
+    base.r_out = c.number("geometry.outer_radius");
+    const sfr::FitWindow fallback = sfr::default_couette_fit_window(base.r_in, base.r_out);
+    base.fit_window = {or_default(c, "measure.fit_lo", fallback.lo), or_default(c, "measure.fit_hi", fallback.hi)};
+    base.sample_spacing = c.number("measure.bin_width");
+    base.fit_quantity = sfr::parse_option<sfr::FitQuantity>(c.text("sfr.fit_quantity"));
+    base.drift = drift_options(c);
+    base.influence = influence_options(c);
+    json sfr_options = k.scene["sfr"];
+    for (const char* varied_here : {"Ls", "phi", "wall"}) sfr_options.erase(varied_here);
+    const json cell = {{"inner_radius", base.r_in},
+                       {"outer_radius", base.r_out},
+                       {"fit_window", {base.fit_window.lo, base.fit_window.hi}},
+                       {"bin_width", base.sample_spacing},
+                       {"fitted_quantity", c.text("sfr.fit_quantity")},
+                       {"sfr_options", sfr_options}};
+    const auto [it, fresh] = cell_index.emplace(cell.dump(), out.size());
+    if (!fresh) {
+      out[it->second]["cases"].push_back(k.id);
+      continue;
+    }
+    json entry = cell;
+    entry["cases"] = json::array({k.id});
+    entry["rows"] = json::array();
+    for (const double Ls : {3.0, 4.0})
+      for (int phi = 20; phi <= 30; phi += 2) {
+        sfr::CouetteParams p = base;
+        p.Ls = Ls;
+        p.phi_deg = phi;
+        json row = {{"phi", phi}, {"Ls", Ls}};
+        try {
+          const sfr::CouettePrediction prediction = sfr::couette_prediction(p);
+          row["H1"] = nan_as_null(prediction.h1.fit(p.fit_quantity).half_width);
+          row["H2"] = nan_as_null(prediction.h2.fit(p.fit_quantity).half_width);
+        } catch (const std::exception& e) {
+          row["H1"] = nullptr;
+          row["H2"] = nullptr;
+          row["error"] = e.what();
+        }
+        entry["rows"].push_back(row);
+      }
+    out.push_back(entry);
+  }
+  return out;
+}
+
+SceneReporting couette_reporting() {
+  SceneReporting r;
+  r.metrics = metrics;
+  r.headline = headline;
+  r.observables = {{"half_width", "half-width b", "d", "/half_width_dem", "/half_width_dem_uncertainty"},
+                   {"near_wall_velocity", "mean v/v_w within 2 d of the band", "", "/near_wall_velocity/dem",
+                    "/near_wall_velocity/dem_uncertainty"}};
+  r.particles = [](const json& m) {
+    return io::number_at(m, "/cell/mobile") + io::number_at(m, "/cell/driven") + io::number_at(m, "/cell/frozen");
+  };
+  r.studies = studies;
+  r.trends = {{"friction", "contact.mu", "half_width"}};
+  r.campaign_results = [](const std::vector<ReportedCase>& cases, const std::string& file, json& results) {
+    const auto& s = results["studies"];
+    if (std::find(s.begin(), s.end(), "friction") != s.end()) results["sfr_reference"] = couette_sfr_reference(cases, file);
+  };
+  return r;
+}
+
+}  // namespace sfrdem::scenarios

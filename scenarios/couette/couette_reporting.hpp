@@ -1,0 +1,17 @@
+#pragma once
+// What a Couette run tells campaigns and studies (scenarios/scene_reporting.hpp): the half-widths,
+// the near-wall velocity and the cell, and a friction sweep's SFR table (thesis Table 6.1) and trend.
+#include "scenarios/scene_reporting.hpp"
+
+namespace sfrdem::scenarios {
+
+SceneReporting couette_reporting();
+
+// The SFR half-widths the thesis sets beside its friction sweep: phi = 20, 22, ..., 30 degrees for
+// Ls = 3 d and 4 d, both wall hypotheses, for each distinct cell of the cases (radii, bins, fit
+// window, fitted quantity and SFR model options); the SFR does not depend on the contact friction,
+// so one table serves every case of a cell. One entry per cell: {inner_radius, outer_radius,
+// fit_window, bin_width, fitted_quantity, sfr_options, cases, rows: [{phi, Ls, H1, H2}]}.
+nlohmann::json couette_sfr_reference(const std::vector<ReportedCase>& cases, const std::string& campaign_file);
+
+}  // namespace sfrdem::scenarios
