@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,16 @@ struct ReportedTrend {
   std::string observable;  // "half_width", one of the observables
 };
 
+// What a scene's sections of a campaign's report.md are given.
+struct CampaignReportContext {
+  const nlohmann::json& results;            // campaign.json
+  const std::vector<std::string>& varied;   // the varied keys, in order
+  const std::vector<std::string>& studies;  // what the campaign studies (SceneReporting::studies)
+  const std::vector<ReportedCase>& cases;
+  // The Markdown of a figure the campaign's plots made (nothing where they did not).
+  std::function<void(std::ostream& md, const std::string& file, const std::string& caption)> figure;
+};
+
 struct SceneReporting {
   // The metrics of one finished run that campaign.json holds, from its manifest's results and
   // inputs. Unset: the results as they are.
@@ -50,6 +61,13 @@ struct SceneReporting {
   // "studies" and "cases" are set): a friction sweep's SFR table.
   std::function<void(const std::vector<ReportedCase>& cases, const std::string& campaign_file, nlohmann::json& results)>
       campaign_results;
+  // The scene's sections of the campaign report: its table of cases (unset: their cost), which the
+  // replicas' section follows, then what the campaign's studies show, with their figures.
+  std::function<void(std::ostream& md, const CampaignReportContext& c)> campaign_cases_section;
+  std::function<void(std::ostream& md, const CampaignReportContext& c)> campaign_studies_section;
+  // The figures the campaign plots of this scene make: removed before they are plotted again, so
+  // that none describes older results.
+  std::vector<std::string> campaign_figures;
 };
 
 // The value at a JSON pointer, or null where it is missing (a non-finite number is stored as null).

@@ -11,14 +11,6 @@
 
 namespace sfrdem::scenarios::campaign {
 
-std::string human_duration(double seconds) {
-  if (!std::isfinite(seconds)) return "unknown";
-  if (seconds < 120) return fmt::format("{:.0f} s", seconds);
-  if (seconds < 7200) return fmt::format("{:.0f} min", seconds / 60);
-  if (seconds < 3 * 86400) return fmt::format("{:.1f} h", seconds / 3600);
-  return fmt::format("{:.1f} days", seconds / 86400);
-}
-
 CostEstimate estimate_cost(const Campaign& campaign, const std::vector<bool>& to_run, const Throughput& throughput,
                            int jobs) {
   CostEstimate e;

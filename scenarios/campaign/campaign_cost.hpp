@@ -4,6 +4,7 @@
 // another's packing waiting for it.
 #include "scenarios/campaign/campaign_expansion.hpp"
 #include "scenarios/campaign/throughput_calibration.hpp"
+#include "scenarios/report_text.hpp"
 
 #include <string>
 #include <vector>
@@ -25,7 +26,5 @@ CostEstimate estimate_cost(const Campaign& campaign, const std::vector<bool>& to
 // time), then the totals and how the throughput was measured. jobs = 0: a Slurm array, all at once.
 std::string describe_plan(const Campaign& campaign, const std::vector<std::string>& states, const CostEstimate& cost,
                           const Throughput& throughput, int jobs, int threads);
-
-std::string human_duration(double seconds);
 
 }  // namespace sfrdem::scenarios::campaign

@@ -24,16 +24,6 @@ std::string sanitized(const std::string& text) {
 
 }  // namespace
 
-std::string value_text(const nlohmann::json& value) {
-  if (value.is_string()) return value.get<std::string>();
-  if (value.is_array()) {
-    std::string out;
-    for (const auto& item : value) append_item(out, value_text(item), "-");
-    return out;
-  }
-  return value.dump();
-}
-
 CaseNamer::CaseNamer(const std::vector<std::string>& keys) {
   std::map<std::string, std::set<std::string>> by_last;
   for (const auto& k : keys) by_last[last_part(k)].insert(k);
@@ -58,11 +48,6 @@ std::string CaseNamer::id(const std::string& entry_name, const std::vector<Setti
   std::string id;
   for (const auto& p : parts) append_item(id, p, "_");
   return id.empty() ? "base" : id;
-}
-
-void append_item(std::string& list, const std::string& item, const std::string& separator) {
-  if (!list.empty()) list.append(separator);
-  list.append(item);
 }
 
 std::string describe_settings(const std::vector<Setting>& settings) {

@@ -3,6 +3,7 @@
 // same campaign gives the same ids) and safe as file names: "<entry name>_<key>-<value>_...", each
 // key by its last part ("mu" for contact.mu) unless two keys of the campaign share that part.
 #include "scenarios/campaign/campaign_spec.hpp"
+#include "scenarios/report_text.hpp"
 
 #include <set>
 #include <string>
@@ -22,13 +23,8 @@ class CaseNamer {
   std::set<std::string> ambiguous_;  // last parts that two different keys share
 };
 
-// A value as it appears in an id: numbers as JSON writes them (0.1, 1e-05), strings as they are.
-std::string value_text(const nlohmann::json& value);
-
 // "contact.mu = 0.1, seed = 3": a case's settings in one line.
 std::string describe_settings(const std::vector<Setting>& settings);
-// Appends `item` to a `separator`-separated list.
-void append_item(std::string& list, const std::string& item, const std::string& separator = ", ");
 
 // Refuses a case name that could not name a folder (letters, digits and . _ + - only).
 void check_case_name(const std::string& file, const std::string& where, const std::string& name);

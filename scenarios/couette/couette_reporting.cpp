@@ -3,6 +3,7 @@
 #include "io/config.hpp"
 #include "io/json_path.hpp"
 #include "scenarios/comparison/sfr_settings.hpp"
+#include "scenarios/report_text.hpp"
 #include "sfr/couette_prediction.hpp"
 #include "sfr/parse_option.hpp"
 
@@ -69,6 +70,94 @@ std::vector<std::string> studies(const std::vector<std::string>& varied) {
   if (varies("shear.angular_velocity")) out.push_back("shear_rate");
   if (varies("geometry.inner_radius") || varies("geometry.outer_radius")) out.push_back("radius");
   return out;
+}
+
+void cases_section(std::ostream& md, const CampaignReportContext& context) {
+  md << "## Cases\n\n";
+  const ParameterColumns columns = parameter_columns(context.varied);
+  md << "| case |" << columns.header
+     << " status | b DEM (d) | b SFR H1 (d) | b SFR H2 (d) | shape error H1 / H2 | fit window (d) | wall time |\n";
+  md << "|---|" << columns.rule << "---|---|---|---|---|---|---|\n";
+  for (const auto& c : context.results["cases"]) {
+    const json& m = c["metrics"];
+    const std::string q = m.is_object() && m.value("fitted_quantity", json()).is_string() ? m["fitted_quantity"].get<std::string>() : "linear";
+    md << "| " << c["id"].get<std::string>() << " |" << parameter_cells(c, context.varied) << " " << short_status(c)
+       << " | " << table_value_with_error(io::number_at(m, "/half_width_dem"), io::number_at(m, "/half_width_dem_uncertainty"))
+       << " | " << table_value(io::number_at(m, "/half_width/" + q + "/sfr_H1")) << " | "
+       << table_value(io::number_at(m, "/half_width/" + q + "/sfr_H2")) << " | "
+       << table_value(io::number_at(m, "/log_shape_error/H1")) << " / " << table_value(io::number_at(m, "/log_shape_error/H2"))
+       << " | " << table_value(io::number_at(m, "/fit_window/0")) << " - " << table_value(io::number_at(m, "/fit_window/1"))
+       << " | " << human_duration(io::number_at(m, "/cost/wall_seconds")) << " |\n";
+  }
+  md << "\nb is the half-width of the fit ln(v/v_w) = a - (ln 2) r / b (docs/physics/dem.md D10) to the quantity each case names "
+        "(sfr.fit_quantity: linear = v_theta/v_w, angular = omega/omega_w), DEM errors by the blocked jackknife over "
+        "the window's time blocks (cases/<id>/comparison.json says whether it found its plateau); SFR with the case's "
+        "Ls and phi (chosen, not fitted).\n\n";
+}
+
+// The thesis's Table 6.1: b of each case against mu_c, beside the SFR's for each phi and Ls.
+void friction_table(std::ostream& md, const CampaignReportContext& context) {
+  auto mu_of = [&](const json& kase) -> double {
+    for (const ReportedCase& c : context.cases)
+      if (c.id == kase["id"]) return c.scene["contact"]["mu"].get<double>();
+    return NAN;
+  };
+  md << "## Half-width against friction (thesis Table 6.1)\n\n";
+  for (const auto& cell : context.results["sfr_reference"]) {
+    md << fmt::format("Cell r_in = {} d, r_out = {} d; b fitted to {} over {} < r < {} d with {} d bins.\n\n",
+                      io::number_at(cell, "/inner_radius"), io::number_at(cell, "/outer_radius"),
+                      cell["fitted_quantity"] == "linear" ? "ln(v_theta/v_w)" : "ln(omega/omega_w)",
+                      io::number_at(cell, "/fit_window/0"), io::number_at(cell, "/fit_window/1"), io::number_at(cell, "/bin_width"));
+    std::vector<json> cases;
+    for (const auto& c : context.results["cases"])
+      if (std::find(cell["cases"].begin(), cell["cases"].end(), c["id"]) != cell["cases"].end()) cases.push_back(c);
+    std::stable_sort(cases.begin(), cases.end(), [&](const json& a, const json& b) { return mu_of(a) < mu_of(b); });
+    std::vector<json> rows3, rows4;
+    for (const auto& r : cell["rows"]) (r["Ls"].get<double>() == 3.0 ? rows3 : rows4).push_back(r);
+    md << "| mu_c | case | b DEM (d) | | phi (deg) | SFR Ls = 3 d, H1 | Ls = 3 d, H2 | Ls = 4 d, H1 | Ls = 4 d, H2 |\n";
+    md << "|---|---|---|---|---|---|---|---|---|\n";
+    const std::size_t n = std::max(cases.size(), rows3.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      if (k < cases.size()) {
+        const json& c = cases[k];
+        md << "| " << table_value(mu_of(c)) << " | " << c["id"].get<std::string>() << " | "
+           << table_value_with_error(io::number_at(c, "/metrics/half_width_dem"), io::number_at(c, "/metrics/half_width_dem_uncertainty"))
+           << " |";
+      } else {
+        md << "| | | |";
+      }
+      if (k < rows3.size()) {
+        md << " | " << io::number_at(rows3[k], "/phi") << " | " << table_value(io::number_at(rows3[k], "/H1")) << " | "
+           << table_value(io::number_at(rows3[k], "/H2")) << " | "
+           << (k < rows4.size() ? table_value(io::number_at(rows4[k], "/H1")) + " | " + table_value(io::number_at(rows4[k], "/H2"))
+                                : "- | -")
+           << " |\n";
+      } else {
+        md << " | | | | | |\n";
+      }
+    }
+    md << "\n";
+  }
+}
+
+void studies_section(std::ostream& md, const CampaignReportContext& context) {
+  auto has = [&](const char* study) { return std::find(context.studies.begin(), context.studies.end(), study) != context.studies.end(); };
+  if (has("friction")) {
+    friction_table(md, context);
+    context.figure(md, "half_width_friction.png", "half-width against mu_c, with the SFR values");
+  }
+  md << "## Profiles\n\n";
+  context.figure(md, "profiles_log.png", "v/v_w of every case, semi-log");
+  context.figure(md, "profiles_linear.png", "v/v_w of every case, linear");
+  if (has("shear_rate")) {
+    md << "## Shear rate: normalised profiles\n\nIf the flow is rate-independent (thesis Fig. 6-9), the profiles of "
+          "omega/omega_w collapse onto one curve.\n\n";
+    context.figure(md, "collapse.png", "omega/omega_w against r for every shear rate");
+  }
+  if (has("radius")) {
+    md << "## Inner radius: DEM against SFR\n\nEach cell with its own SFR prediction (thesis Fig. 6-8).\n\n";
+    context.figure(md, "radius_comparison.png", "DEM and SFR for every cell");
+  }
 }
 
 double or_default(const io::Config& c, const std::string& key, double fallback) {
@@ -147,6 +236,10 @@ SceneReporting couette_reporting() {
     const auto& s = results["studies"];
     if (std::find(s.begin(), s.end(), "friction") != s.end()) results["sfr_reference"] = couette_sfr_reference(cases, file);
   };
+  r.campaign_cases_section = cases_section;
+  r.campaign_studies_section = studies_section;
+  r.campaign_figures = {"profiles_linear.png", "profiles_log.png", "half_width_friction.png", "collapse.png",
+                        "radius_comparison.png"};
   return r;
 }
 

@@ -1,6 +1,7 @@
 #include "scenarios/silo/silo_reporting.hpp"
 
 #include "io/json_path.hpp"
+#include "scenarios/report_text.hpp"
 
 #include <fmt/format.h>
 
@@ -53,6 +54,28 @@ std::string headline(const json& m) {
       value_with_error(io::number_at(m, "/flow_rate/rate"), io::number_at(m, "/flow_rate/uncertainty"), ""));
 }
 
+void cases_section(std::ostream& md, const CampaignReportContext& context) {
+  md << "## W^2 against height: slope and intercept\n\n";
+  const ParameterColumns columns = parameter_columns(context.varied);
+  md << "| case |" << columns.header
+     << " status | slope DEM (d) | slope SFR | slope theory | intercept DEM (d^2) | intercept SFR | intercept theory |"
+        " flow rate (1/tau) |\n";
+  md << "|---|" << columns.rule << "---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : context.results["cases"]) {
+    const json& m = c["metrics"];
+    md << "| " << c["id"].get<std::string>() << " |" << parameter_cells(c, context.varied) << " " << short_status(c)
+       << " | " << table_value_with_error(io::number_at(m, "/width2_slope/dem"), io::number_at(m, "/width2_slope/dem_uncertainty"))
+       << " | " << table_value(io::number_at(m, "/width2_slope/sfr")) << " | " << table_value(io::number_at(m, "/width2_slope/theory"))
+       << " | "
+       << table_value_with_error(io::number_at(m, "/width2_intercept/dem"), io::number_at(m, "/width2_intercept/dem_uncertainty"))
+       << " | " << table_value(io::number_at(m, "/width2_intercept/sfr")) << " | "
+       << table_value(io::number_at(m, "/width2_intercept/theory")) << " | "
+       << table_value_with_error(io::number_at(m, "/flow_rate/rate"), io::number_at(m, "/flow_rate/uncertainty")) << " |\n";
+  }
+  md << "\nW^2(z) is the mean-square width of the downward-velocity profile at height z; the SFR predicts a line of "
+        "slope Ls (2b) whose intercept only the finite orifice shifts (docs/physics/dem.md §4.5).\n\n";
+}
+
 }  // namespace
 
 SceneReporting silo_reporting() {
@@ -69,6 +92,11 @@ SceneReporting silo_reporting() {
        "/gaussian_variance_at/30/dem_uncertainty"}};
   r.particles = [](const json& m) { return io::number_at(m, "/packing/particles"); };
   r.studies = [](const std::vector<std::string>&) { return std::vector<std::string>{"silo_width"}; };
+  r.campaign_cases_section = cases_section;
+  r.campaign_studies_section = [](std::ostream& md, const CampaignReportContext& context) {
+    context.figure(md, "width2.png", "W^2 against z for every case, with the SFR lines");
+  };
+  r.campaign_figures = {"width2.png"};
   return r;
 }
 
