@@ -3,13 +3,17 @@
 // report.md that embeds them and says in one line each what agrees and what does not.
 #include <nlohmann/json.hpp>
 
+#include <functional>
+#include <ostream>
 #include <string>
 
 namespace sfrdem::scenarios {
 
-// "silo" or "couette"; `comparison` is what compare_silo / compare_couette returned.
+// report.md of one run of `scene`: a title, the SFR options of `comparison`, then the scene's own
+// findings (`findings` writes them; `plotted` says whether plot_run.py made the figures they may
+// embed).
 void write_run_report(const std::string& dir, const std::string& scene, const nlohmann::json& comparison,
-                      const nlohmann::json& results);
+                      const std::function<void(std::ostream& md, bool plotted)>& findings);
 
 // Runs a plot script (python3 + matplotlib; `script` relative to scripts_dir(), as
 // "comparison/plot_run.py") with arguments; returns false, with a warning, when it cannot (no python3

@@ -2,6 +2,7 @@
 
 #include "io/config.hpp"
 #include "io/json_path.hpp"
+#include "scenarios/comparison/run_report.hpp"
 #include "scenarios/comparison/sfr_settings.hpp"
 #include "scenarios/report_text.hpp"
 #include "sfr/couette_prediction.hpp"
@@ -218,6 +219,23 @@ json couette_sfr_reference(const std::vector<ReportedCase>& cases, const std::st
     out.push_back(entry);
   }
   return out;
+}
+
+void couette_run_findings(std::ostream& md, const json& c, bool plotted) {
+  const std::string q = c.value("fitted_quantity", "linear");
+  auto num = [&](const std::string& pointer) { return io::number_at(c, pointer); };
+  md << "Half-width b fitted to ln(" << (q == "linear" ? "v_theta/v_w" : "omega/omega_w") << ") over "
+     << num("/fit_window/0") << " < r < " << num("/fit_window/1") << " d.\n\n";
+  for (const char* wall : {"H1", "H2"})
+    md << "* " << verdict(std::string("half-width (") + wall + ")", num("/dem/half_width/" + q + "/half_width"),
+                          num("/dem/half_width/" + q + "/uncertainty"), num("/sfr/half_width/" + q + "/" + wall), " d")
+       << "\n";
+  md << "* profile shape over the fit window (rms of ln DEM/SFR after removing the offset): H1 "
+     << num("/log_shape_error/H1") << ", H2 " << num("/log_shape_error/H2") << "\n";
+  const double flat_dem = num("/dem/flat_stretch"), flat_h1 = num("/sfr/flat_stretch/H1"), flat_h2 = num("/sfr/flat_stretch/H2");
+  md << "* near-wall flat stretch: DEM " << flat_dem << " d, H1 " << flat_h1 << " d, H2 " << flat_h2 << " d: "
+     << (std::fabs(flat_dem - flat_h1) < std::fabs(flat_dem - flat_h2) ? "H1" : "H2") << " is closer\n\n";
+  if (plotted) md << "![v/v_w on a log scale](comparison_log.png)\n\n![v/v_w on a linear scale](comparison_linear.png)\n";
 }
 
 SceneReporting couette_reporting() {

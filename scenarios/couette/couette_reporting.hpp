@@ -7,6 +7,10 @@ namespace sfrdem::scenarios {
 
 SceneReporting couette_reporting();
 
+// A run's report.md findings (scenarios/comparison/run_report.hpp): the half-width against the SFR's
+// under both wall hypotheses, the profile's shape, the near-wall flat stretch, and the figures.
+void couette_run_findings(std::ostream& md, const nlohmann::json& comparison, bool plotted);
+
 // The SFR half-widths the thesis sets beside its friction sweep: phi = 20, 22, ..., 30 degrees for
 // Ls = 3 d and 4 d, both wall hypotheses, for each distinct cell of the cases (radii, bins, fit
 // window, fitted quantity and SFR model options); the SFR does not depend on the contact friction,

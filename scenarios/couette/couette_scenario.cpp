@@ -444,7 +444,8 @@ void CouetteScenario::write_results(const std::string& dir, nlohmann::json& resu
       << "\n";
   });
   results["comparison"] = comparison;
-  write_run_report(dir, "couette", comparison, results);
+  write_run_report(dir, "couette", comparison,
+                   [&](std::ostream& md, bool plotted) { couette_run_findings(md, comparison, plotted); });
   const auto& transient = results["couette"]["transient"];
   // The error is null where the window holds too few blocks to leave any out.
   const double b_error = io::number_at(comparison, "/half_width_dem_uncertainty");

@@ -1,6 +1,7 @@
 #include "scenarios/silo/silo_reporting.hpp"
 
 #include "io/json_path.hpp"
+#include "scenarios/comparison/run_report.hpp"
 #include "scenarios/report_text.hpp"
 
 #include <fmt/format.h>
@@ -77,6 +78,24 @@ void cases_section(std::ostream& md, const CampaignReportContext& context) {
 }
 
 }  // namespace
+
+void silo_run_findings(std::ostream& md, const json& c, const json& results, bool plotted) {
+  auto num = [&](const std::string& pointer) { return io::number_at(c, pointer); };
+  md << "* " << verdict("W^2 slope", num("/dem/width2_slope"), num("/dem/width2_slope_uncertainty"), num("/sfr/width2_slope"), " d")
+     << "\n";
+  md << "* " << verdict("W^2 intercept", num("/dem/width2_intercept"), num("/dem/width2_intercept_uncertainty"),
+                        num("/sfr/width2_intercept"), " d^2")
+     << "\n";
+  // A width not measured is null (json.value() would throw on it): number_at reads it as NaN.
+  for (const auto& h : c["heights"])
+    md << "* z = " << io::number_at(h, "/z") << " d: "
+       << verdict("W^2", io::number_at(h, "/width2_dem"), io::number_at(h, "/width2_dem_uncertainty"),
+                  io::number_at(h, "/width2_sfr"), " d^2")
+       << "; unit-flux profile differs by " << io::number_at(h, "/profile_error") << " of the SFR peak (rms)\n";
+  md << "* flow rate (DEM): " << io::number_at(results, "/silo/flow_rate/rate") << " +- "
+     << io::number_at(results, "/silo/flow_rate/uncertainty") << " per tau\n\n";
+  if (plotted) md << "![v_z(x) with the SFR curves](comparison_profiles.png)\n\n![W^2 against z](comparison_width2.png)\n";
+}
 
 SceneReporting silo_reporting() {
   SceneReporting r;

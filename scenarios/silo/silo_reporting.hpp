@@ -7,4 +7,8 @@ namespace sfrdem::scenarios {
 
 SceneReporting silo_reporting();
 
+// A run's report.md findings (scenarios/comparison/run_report.hpp): W^2(z)'s slope and intercept and
+// the widths per height against the SFR's, the flow rate, and the figures.
+void silo_run_findings(std::ostream& md, const nlohmann::json& comparison, const nlohmann::json& results, bool plotted);
+
 }  // namespace sfrdem::scenarios

@@ -372,9 +372,10 @@ void SiloScenario::write_results(const std::string& dir, nlohmann::json& results
       << "\n";
   });
   results["comparison"] = comparison;
-  write_run_report(dir, "silo", comparison, results);
+  write_run_report(dir, "silo", comparison,
+                   [&](std::ostream& md, bool plotted) { silo_run_findings(md, comparison, results, plotted); });
   spdlog::info("silo: flow rate {:.1f} +- {:.1f} /tau in the window; W^2 slope {:.3f} d", rate.rate, rate.standard_error,
-               out.value("width2_slope", NAN));
+               io::number_at(out, "/width2_slope"));
 }
 
 const ScenarioRegistration registration{{

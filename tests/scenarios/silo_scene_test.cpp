@@ -74,3 +74,24 @@ TEST_F(TinySilo, PackingIsReportedAndSaved) {
 
 }  // namespace
 }  // namespace sfrdem::testing
+
+namespace sfrdem::testing {
+namespace {
+
+// A window of one pair of frames measures profiles but no error: the run ends with its results and
+// its report, its errors null, rather than failing on them.
+TEST(SiloShortWindow, AWindowTooShortForAnErrorStillEndsWithItsResults) {
+  nlohmann::json scene = tiny_silo();
+  scene["drain"]["duration"] = 2.5;
+  scene["measure"]["window_start"] = 2;
+  scene["measure"]["window_end"] = 2.5;
+  scene["measure"].erase("blocks");
+  scene["output"] = {{"checkpoint_every", 0}};
+  SceneOutcome out;
+  ASSERT_NO_THROW(out = run_scene(scene, fresh_folder("silo-short-window")));
+  EXPECT_TRUE(out.manifest["results"]["comparison"].contains("heights"));
+  EXPECT_TRUE(std::filesystem::exists(out.dir + "/report.md"));
+}
+
+}  // namespace
+}  // namespace sfrdem::testing
