@@ -13,7 +13,7 @@ Cases
           (33,000 spheres, y width 24), walls at x = +-20, closed floor z = 0: bench/lammps/in.silo3x
 
 Timings are each engine's own loop time: LAMMPS's "Loop time" and sfrdem's time inside step()
-(manifest results.wall_seconds); neither includes reading the input.
+(manifest results.cost.wall_seconds); neither includes reading the input.
 
 --cpu-paths baseline,avx2,avx512 runs sfrdem once per CPU path of its hot loops (parallel.cpu_path;
 default: auto, the widest the CPU has) in the same alternation, and checks that every path ends with
@@ -233,18 +233,19 @@ def run_sfrdem(args, scene_file, threads, work, tag):
     if done.returncode != 0 or not manifest.exists():
         raise SystemExit(f"side_by_side: sfrdem failed ({' '.join(command)}):\n{done.stdout[-2000:]}{done.stderr[-2000:]}")
     r = json.loads(manifest.read_text())["results"]
+    cost = r["cost"]
     return {
-        "seconds": r["wall_seconds"],
-        "particle_steps_per_second": r["particle_steps_per_second"],
+        "seconds": cost["wall_seconds"],
+        "particle_steps_per_second": cost["particle_steps_per_second"],
         "particles": r["particles"],
-        "threads": r["threads"],
+        "threads": cost["threads"],
         "final_kinetic_energy": r["final_kinetic_energy"],
-        "contacts_per_particle": r["contacts_per_particle"],
-        "bytes_per_particle": r["bytes_per_particle"],
-        "rebuild_seconds": r["rebuild_seconds"],
-        "integrate_seconds": r["integrate_seconds"],
-        "force_seconds": r["force_seconds"],
-        "neighbor_rebuilds": r["neighbor_rebuilds"],
+        "contacts_per_particle": cost["contacts_per_particle"],
+        "bytes_per_particle": cost["bytes_per_particle"],
+        "rebuild_seconds": cost["rebuild_seconds"],
+        "integrate_seconds": cost["integrate_seconds"],
+        "force_seconds": cost["force_seconds"],
+        "neighbor_rebuilds": cost["neighbor_rebuilds"],
         "cpu_path": json.loads(manifest.read_text()).get("cpu_path", "?"),
     }
 

@@ -7,6 +7,7 @@
 #include "io/growing_csv.hpp"
 #include "io/lammps_files.hpp"
 #include "scenarios/progress.hpp"
+#include "scenarios/run/run_cost.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/scene_builder.hpp"
 
@@ -94,24 +95,10 @@ class BoxScenario : public Scenario {
 
     const auto& s = simulation->statistics();
     const double n = static_cast<double>(simulation->particles().size());
-    manifest.data()["results"] = {
-        {"particles", simulation->particles().size()},
-        {"steps", s.steps},
-        {"simulated_tau", simulation->time()},
-        {"wall_seconds", s.wall_seconds},
-        {"rebuild_seconds", s.rebuild_seconds},
-        {"integrate_seconds", s.integrate_seconds},
-        {"force_seconds", s.force_seconds},
-        {"neighbor_rebuilds", s.rebuilds},
-        {"particle_steps", s.particle_steps},
-        {"particle_steps_per_second", s.particle_steps_per_second()},
-        {"contacts_per_particle", n > 0 ? 2.0 * s.touching_pairs / n : 0.0},
-        {"listed_pairs_per_particle", n > 0 ? s.listed_pairs / n : 0.0},
-        {"bytes_per_particle", simulation->bytes_per_particle()},
-        {"threads", options.threads},
-        {"thread_runtime", thread_runtime_name(simulation->settings().runtime)},
-        {"final_kinetic_energy", simulation->kinetic_energy()},
-    };
+    manifest.data()["results"] = {{"particles", simulation->particles().size()},
+                                  {"simulated_tau", simulation->time()},
+                                  {"final_kinetic_energy", simulation->kinetic_energy()},
+                                  {"cost", run_cost(*simulation, options.threads)}};
     spdlog::info("box: {} steps, {:.2f} M particle-steps/s, {} rebuilds, {:.2f} contacts per particle",
                  s.steps, s.particle_steps_per_second() / 1e6, s.rebuilds, n > 0 ? 2.0 * s.touching_pairs / n : 0.0);
   }

@@ -8,6 +8,7 @@
 #include "io/snapshot_file.hpp"
 #include "scenarios/packing/loose_fill.hpp"
 #include "scenarios/run/interrupt.hpp"
+#include "scenarios/run/run_cost.hpp"
 #include "scenarios/scene_builder.hpp"
 
 #include <spdlog/spdlog.h>
@@ -199,27 +200,13 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
   run.checkpoint();
 
   nlohmann::json& results = manifest.data()["results"];
-  const auto& st = sim.statistics();
   results["particles"] = sim.particles().size();
   results["removed"] = sim.removed_count();
   results["simulated_tau"] = sim.time();
   results["packing"] = {{"particles", packing_stats_.particles}, {"bed_height", packing_stats_.bed_height},
                         {"bulk_fraction", packing_stats_.bulk_fraction}, {"mean_fraction", packing_stats_.mean_fraction},
                         {"settled_at", settled_time_}};
-  results["cost"] = {{"steps", st.steps},
-                     {"particle_steps", st.particle_steps},
-                     {"wall_seconds", st.wall_seconds},
-                     {"cpu_seconds", st.cpu_seconds},
-                     {"particle_steps_per_second", st.particle_steps_per_second()},
-                     {"neighbor_rebuilds", st.rebuilds},
-                     {"bytes_per_particle", sim.bytes_per_particle()},
-                     {"contacts_per_particle", 2.0 * st.touching_pairs / std::max<double>(1.0, sim.particles().size())},
-                     {"listed_pairs_per_particle", st.listed_pairs / std::max<double>(1.0, sim.particles().size())},
-                     {"wall_contacts", st.wall_contacts},
-                     {"rebuild_seconds", st.rebuild_seconds},
-                     {"integrate_seconds", st.integrate_seconds},
-                     {"force_seconds", st.force_seconds},
-                     {"threads", options.threads}};
+  results["cost"] = run_cost(sim, options.threads);
   write_results(output_dir_, results);
   manifest.write();
 }

@@ -136,15 +136,14 @@ class CouetteMetricsTest(unittest.TestCase):
         self.assertEqual(metrics["transient"], {"settled": True})
         self.assertEqual(metrics["cost"], SILO_METRICS["cost"])
 
-    def test_a_scene_without_a_comparison_gives_its_flat_results(self):
-        # The box scene's results are flat, with no measurement, packing or cost block: campaign.json
-        # keeps them as they are, with packing and every cost key null.
-        manifest = {"results": {"particles": 3072, "steps": 1000, "wall_seconds": 2.5}}
+    def test_a_scene_without_a_comparison_gives_its_results_and_cost(self):
+        # The box scene's results hold no measurement and no packing, and its cost block as every
+        # scene's: campaign.json keeps the results as they are, packing null, the cost read.
+        manifest = {"results": {"particles": 3072, "final_kinetic_energy": 0.25, "cost": dict(COST, steps=1000)}}
         metrics = case_metrics("box", manifest)
-        self.assertEqual((metrics["particles"], metrics["steps"], metrics["wall_seconds"]), (3072, 1000, 2.5))
+        self.assertEqual((metrics["particles"], metrics["final_kinetic_energy"]), (3072, 0.25))
         self.assertIsNone(metrics["packing"])
-        self.assertEqual(set(metrics["cost"].values()), {None})
-
+        self.assertEqual(metrics["cost"], {key: COST[key] for key in metrics["cost"]})
 
 if __name__ == "__main__":
     unittest.main()

@@ -1,0 +1,29 @@
+#include "scenarios/run/run_cost.hpp"
+
+#include "engine/parallel.hpp"
+
+#include <algorithm>
+
+namespace sfrdem::scenarios {
+
+nlohmann::json run_cost(const Simulation& simulation, int threads) {
+  const RunStatistics& s = simulation.statistics();
+  const double n = std::max<double>(1.0, static_cast<double>(simulation.particles().size()));
+  return {{"steps", s.steps},
+          {"particle_steps", s.particle_steps},
+          {"wall_seconds", s.wall_seconds},
+          {"cpu_seconds", s.cpu_seconds},
+          {"particle_steps_per_second", s.particle_steps_per_second()},
+          {"neighbor_rebuilds", s.rebuilds},
+          {"bytes_per_particle", simulation.bytes_per_particle()},
+          {"contacts_per_particle", 2.0 * s.touching_pairs / n},
+          {"listed_pairs_per_particle", s.listed_pairs / n},
+          {"wall_contacts", s.wall_contacts},
+          {"rebuild_seconds", s.rebuild_seconds},
+          {"integrate_seconds", s.integrate_seconds},
+          {"force_seconds", s.force_seconds},
+          {"threads", threads},
+          {"thread_runtime", thread_runtime_name(simulation.settings().runtime)}};
+}
+
+}  // namespace sfrdem::scenarios
