@@ -65,8 +65,11 @@ struct SceneReporting {
   // replicas' section follows, then what the campaign's studies show, with their figures.
   std::function<void(std::ostream& md, const CampaignReportContext& c)> campaign_cases_section;
   std::function<void(std::ostream& md, const CampaignReportContext& c)> campaign_studies_section;
-  // The figures the campaign plots of this scene make: removed before they are plotted again, so
-  // that none describes older results.
+  // The scene's plot script, relative to the scripts' folder ("couette/plot_couette.py"): called
+  // with "run RUN_FOLDER" at the end of a run and "campaign CAMPAIGN_FOLDER" for a campaign report.
+  std::string plot_script;
+  // The figures its campaign plots make: removed before they are plotted again, so that none
+  // describes older results.
   std::vector<std::string> campaign_figures;
 };
 

@@ -95,7 +95,9 @@ json write_campaign_report(const Campaign& campaign, const CampaignLayout& layou
   const SceneReporting& reporting = campaign.type->reporting;
   // Old figures would describe older results.
   for (const auto& png : reporting.campaign_figures) fs::remove(fs::path(layout.root) / png);
-  const bool plotted = run_plot_script("campaign/plot_campaign.py", "'" + layout.root + "'");
+  // A scene without figures has nothing to plot, and nothing to say about it.
+  const bool plotted =
+      reporting.plot_script.empty() || run_plot_script(reporting.plot_script, "campaign '" + layout.root + "'");
 
   const auto s = studies(campaign);
   std::vector<ReportedCase> cases;

@@ -62,9 +62,9 @@ std::string verdict(const std::string& what, double dem, double dem_error, doubl
   return s.str();
 }
 
-void write_run_report(const std::string& dir, const std::string& scene, const nlohmann::json& comparison,
-                      const std::function<void(std::ostream& md, bool plotted)>& findings) {
-  const bool plotted = run_plot_script("comparison/plot_run.py", "'" + dir + "' " + scene);
+void write_run_report(const std::string& dir, const std::string& scene, const std::string& plot_script,
+                      const nlohmann::json& comparison, const std::function<void(std::ostream& md, bool plotted)>& findings) {
+  const bool plotted = run_plot_script(plot_script, "run '" + dir + "'");
   std::ostringstream md;
   md.precision(4);
   md << "# " << scene << " run: DEM against the Stochastic Flow Rule\n\n";

@@ -1,5 +1,5 @@
 #pragma once
-// The comparison's human side: PNG plots (by the matplotlib script plot_run.py beside this file) and a short
+// The comparison's human side: PNG plots (by the scene's matplotlib script) and a short
 // report.md that embeds them and says in one line each what agrees and what does not.
 #include <nlohmann/json.hpp>
 
@@ -10,13 +10,13 @@
 namespace sfrdem::scenarios {
 
 // report.md of one run of `scene`: a title, the SFR options of `comparison`, then the scene's own
-// findings (`findings` writes them; `plotted` says whether plot_run.py made the figures they may
-// embed).
-void write_run_report(const std::string& dir, const std::string& scene, const nlohmann::json& comparison,
-                      const std::function<void(std::ostream& md, bool plotted)>& findings);
+// findings (`findings` writes them; `plotted` says whether its `plot_script`, called with
+// "run DIR", made the figures they may embed).
+void write_run_report(const std::string& dir, const std::string& scene, const std::string& plot_script,
+                      const nlohmann::json& comparison, const std::function<void(std::ostream& md, bool plotted)>& findings);
 
 // Runs a plot script (python3 + matplotlib; `script` relative to scripts_dir(), as
-// "comparison/plot_run.py") with arguments; returns false, with a warning, when it cannot (no python3
+// "couette/plot_couette.py") with arguments; returns false, with a warning, when it cannot (no python3
 // or matplotlib): plots are a convenience, never a reason to fail a run.
 bool run_plot_script(const std::string& script, const std::string& arguments);
 // The folder of the plot scripts (the sources' scenarios/*/*.py).

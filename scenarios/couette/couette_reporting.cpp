@@ -256,6 +256,7 @@ SceneReporting couette_reporting() {
   };
   r.campaign_cases_section = cases_section;
   r.campaign_studies_section = studies_section;
+  r.plot_script = kCouettePlotScript;
   r.campaign_figures = {"profiles_linear.png", "profiles_log.png", "half_width_friction.png", "collapse.png",
                         "radius_comparison.png"};
   return r;

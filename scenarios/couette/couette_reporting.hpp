@@ -5,6 +5,9 @@
 
 namespace sfrdem::scenarios {
 
+// Its figures, run and campaign (scenarios/couette/plot_couette.py).
+inline constexpr const char* kCouettePlotScript = "couette/plot_couette.py";
+
 SceneReporting couette_reporting();
 
 // A run's report.md findings (scenarios/comparison/run_report.hpp): the half-width against the SFR's

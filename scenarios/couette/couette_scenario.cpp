@@ -444,7 +444,7 @@ void CouetteScenario::write_results(const std::string& dir, nlohmann::json& resu
       << "\n";
   });
   results["comparison"] = comparison;
-  write_run_report(dir, "couette", comparison,
+  write_run_report(dir, "couette", kCouettePlotScript, comparison,
                    [&](std::ostream& md, bool plotted) { couette_run_findings(md, comparison, plotted); });
   const auto& transient = results["couette"]["transient"];
   // The error is null where the window holds too few blocks to leave any out.

@@ -115,6 +115,7 @@ SceneReporting silo_reporting() {
   r.campaign_studies_section = [](std::ostream& md, const CampaignReportContext& context) {
     context.figure(md, "width2.png", "W^2 against z for every case, with the SFR lines");
   };
+  r.plot_script = kSiloPlotScript;
   r.campaign_figures = {"width2.png"};
   return r;
 }

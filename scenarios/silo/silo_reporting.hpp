@@ -5,6 +5,9 @@
 
 namespace sfrdem::scenarios {
 
+// Its figures, run and campaign (scenarios/silo/plot_silo.py).
+inline constexpr const char* kSiloPlotScript = "silo/plot_silo.py";
+
 SceneReporting silo_reporting();
 
 // A run's report.md findings (scenarios/comparison/run_report.hpp): W^2(z)'s slope and intercept and

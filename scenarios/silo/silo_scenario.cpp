@@ -372,7 +372,7 @@ void SiloScenario::write_results(const std::string& dir, nlohmann::json& results
       << "\n";
   });
   results["comparison"] = comparison;
-  write_run_report(dir, "silo", comparison,
+  write_run_report(dir, "silo", kSiloPlotScript, comparison,
                    [&](std::ostream& md, bool plotted) { silo_run_findings(md, comparison, results, plotted); });
   spdlog::info("silo: flow rate {:.1f} +- {:.1f} /tau in the window; W^2 slope {:.3f} d", rate.rate, rate.standard_error,
                io::number_at(out, "/width2_slope"));

@@ -18,7 +18,7 @@ cmake --build "$work/consumer" -j 2 > "$work/consumer-build.log"
 cd "$work"
 "$prefix/bin/sfrdem" --version | tee "$work/version.txt"
 grep -qF "plot scripts: $prefix/share/sfrdem/scripts" "$work/version.txt"
-for script in comparison/plot_run.py campaign/plot_campaign.py studies/plot_speed_accuracy.py plot_files.py; do
+for script in couette/plot_couette.py silo/plot_silo.py studies/plot_speed_accuracy.py plot_files.py; do
   test -f "$prefix/share/sfrdem/scripts/$script"
 done
 # The installed campaigns find their presets by their relative paths, as in the sources.

@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
-"""Figures of a whole campaign, from its campaign.json and its cases' comparison_profiles.csv.
+"""The Couette scene's figures (scenarios/couette/couette_reporting.cpp names this script).
 
-usage: plot_campaign.py CAMPAIGN_FOLDER
-Couette: profiles_log.png and profiles_linear.png (v/v_w of every case, DEM with errors, SFR H1
+usage: plot_couette.py run RUN_FOLDER | campaign CAMPAIGN_FOLDER
+run: comparison_log.png (v/v_w on a log scale, DEM with errors, SFR H1 and H2) and
+comparison_linear.png, from the run's comparison_profiles.csv and comparison.json.
+campaign: profiles_log.png and profiles_linear.png (v/v_w of every case, DEM with errors, SFR H1
 dashed, one SFR curve per distinct cell); half_width_friction.png for a friction sweep (DEM b against
 mu_c, with the SFR values of its reference table); collapse.png for a shear-rate sweep (omega/omega_w
-of every rate, semi-log); radius_comparison.png for a radius sweep (each cell with its SFR H1 and H2).
-Silo: width2.png (W^2 against z for every case, with the SFR lines)."""
-import csv
+of every rate, semi-log); radius_comparison.png for a radius sweep (each cell with its SFR H1 and H2),
+from campaign.json and the cases' comparison_profiles.csv."""
 import json
 import math
 import os
@@ -19,36 +20,35 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from plot_files import save_figure  # noqa: E402
+from plot_files import finished, label, number, read_table, save, save_figure  # noqa: E402
 
 
-def read_table(path):
-    with open(path) as f:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
-
-
-def number(x):
-    return float("nan") if x is None else float(x)
-
-
-def label(case, varied):
-    parts = ["%s = %s" % (k.split(".")[-1], case["parameters"][k]) for k in varied if k in case["parameters"]]
-    return ", ".join(parts) if parts else case["id"]
-
-
-def finished(campaign, folder):
-    out = []
-    for case in campaign["cases"]:
-        path = os.path.join(folder, case["folder"], "comparison_profiles.csv")
-        if case["status"] == "finished" and os.path.exists(path):
-            out.append((case, read_table(path)))
-    return out
-
-
-def save(fig, folder, name):
-    fig.tight_layout()
-    save_figure(fig, os.path.join(folder, name), dpi=120)
-    plt.close(fig)
+def run(folder):
+    rows = read_table(os.path.join(folder, "comparison_profiles.csv"))
+    comparison = json.load(open(os.path.join(folder, "comparison.json")))["comparison"]
+    lo, hi = comparison["fit_window"]
+    r = [x["r"] for x in rows]
+    for scale in ("log", "linear"):
+        fig, ax = plt.subplots(figsize=(6, 4.2))
+        ok = [x for x in rows if x["dem_v"] > 0 or scale == "linear"]
+        ax.errorbar([x["r"] for x in ok], [x["dem_v"] for x in ok],
+                    yerr=[0 if math.isnan(x["dem_v_uncertainty"]) else x["dem_v_uncertainty"] for x in ok],
+                    fmt="o", ms=3, color="k", label="DEM")
+        ax.plot(r, [x["sfr_H1_v"] for x in rows], "-", color="tab:blue", label="SFR, H1")
+        ax.plot(r, [x["sfr_H2_v"] for x in rows], "--", color="tab:red", label="SFR, H2")
+        ax.axvspan(lo, hi, color="0.92", zorder=0, label="fit window")
+        ax.set_xlabel("r / d")
+        ax.set_ylabel("v / v_w")
+        if scale == "log":
+            ax.set_yscale("log")
+            positive = [x["dem_v"] for x in rows if x["dem_v"] > 0] + [x["sfr_H2_v"] for x in rows if x["sfr_H2_v"] > 0]
+            ax.set_ylim(max(min(positive), 1e-6) / 2, 2)
+        ax.legend(frameon=False)
+        ax.set_title("Couette: DEM b = %.3g d, SFR H1 b = %.3g d" % (
+            comparison["half_width_dem"], comparison["sfr"]["half_width"][comparison["fitted_quantity"]]["H1"]))
+        fig.tight_layout()
+        save_figure(fig, os.path.join(folder, "comparison_%s.png" % scale), dpi=120)
+        plt.close(fig)
 
 
 def couette_profiles(campaign, folder, cases):
@@ -135,41 +135,20 @@ def radius_plot(campaign, folder, cases):
     save(fig, folder, "radius_comparison.png")
 
 
-def silo_plot(campaign, folder):
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    cases = [c for c in campaign["cases"] if c["status"] == "finished"]
-    for k, case in enumerate(cases):
-        colour = "C%d" % (k % 10)
-        h = case["metrics"]["heights"]
-        ax.errorbar([x["z"] for x in h], [number(x["width2_dem"]) for x in h],
-                    yerr=[0 if x["width2_dem_uncertainty"] is None else x["width2_dem_uncertainty"] for x in h],
-                    fmt="o", color=colour, label="DEM " + label(case, campaign["varied"]))
-        ax.plot([x["z"] for x in h], [number(x["width2_sfr"]) for x in h], "-", color=colour, label="SFR")
-    ax.set_xlabel("z / d")
-    ax.set_ylabel("W^2 / d^2")
-    ax.legend(frameon=False, fontsize=7)
-    ax.set_title("%s: mean-square width against height" % campaign["campaign"])
-    save(fig, folder, "width2.png")
-
-
-def main():
-    folder = sys.argv[1]
-    campaign = json.load(open(os.path.join(folder, "campaign.json")))
-    studies = campaign.get("studies", [])
-    if campaign["scenario"] == "couette":
-        cases = finished(campaign, folder)
-        if not cases:
-            return
-        couette_profiles(campaign, folder, cases)
-        if "friction" in studies:
-            friction_plot(campaign, folder)
-        if "shear_rate" in studies:
-            collapse_plot(campaign, folder, cases)
-        if "radius" in studies:
-            radius_plot(campaign, folder, cases)
-    elif campaign["scenario"] == "silo":
-        silo_plot(campaign, folder)
+def campaign(folder):
+    results = json.load(open(os.path.join(folder, "campaign.json")))
+    studies = results.get("studies", [])
+    cases = finished(results, folder)
+    if not cases:
+        return
+    couette_profiles(results, folder, cases)
+    if "friction" in studies:
+        friction_plot(results, folder)
+    if "shear_rate" in studies:
+        collapse_plot(results, folder, cases)
+    if "radius" in studies:
+        radius_plot(results, folder, cases)
 
 
 if __name__ == "__main__":
-    main()
+    {"run": run, "campaign": campaign}[sys.argv[1]](sys.argv[2])
