@@ -5,8 +5,8 @@ file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # written at build time (cmake/write_git_revision.cmake), so a commit since configuring is seen.
 set(SFRDEM_REVISION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/git_revision.cpp)
 add_custom_target(sfrdem_git_revision
-                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${SFRDEM_REVISION_SOURCE}
-                          -P ${CMAKE_SOURCE_DIR}/cmake/write_git_revision.cmake
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${SFRDEM_REVISION_SOURCE}
+                          -P ${PROJECT_SOURCE_DIR}/cmake/write_git_revision.cmake
                   BYPRODUCTS ${SFRDEM_REVISION_SOURCE} VERBATIM)
 add_executable(sfrdem ${APP_SOURCES} ${SFRDEM_REVISION_SOURCE})
 add_dependencies(sfrdem sfrdem_git_revision)

@@ -9,7 +9,7 @@ chooses them (a number that is missing or was not measured is None):
 * couette: `fitted_quantity`, `fit_window`, `half_width_dem` (+ uncertainty keys), `half_width_sfr`,
   `half_width.linear` / `.angular`, `near_wall_velocity`, `transient`, `log_shape_error`,
   `flat_stretch`, `cell`;
-* any other scene: its flat `results`;
+* any other scene (box): its `results` as they are;
 * every scene: `packing` and `cost`.
 """
 
