@@ -3,10 +3,14 @@
 // the keys that differ), and the folder is left as it was: the manifest is not rewritten.
 #include "campaign_support.hpp"
 
+#include "io/framed_file.hpp"
+#include "measure/profile_serialization.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace sfrdem::testing {
@@ -28,6 +32,23 @@ StoppedRun stopped_run(const std::string& root, const std::string& name, const n
 }
 
 void put(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+
+// Rewrites a checkpoint as an older build would have written it: its recorded inputs (a u64 length,
+// then the JSON text, before the state) without output.compress, framed and checksummed again.
+void drop_compress_from_checkpoint(const std::string& path) {
+  const io::FrameKind checkpoint{"SFRDEMCK", 1, "checkpoint"};
+  const std::string payload = io::read_framed(path, checkpoint);
+  std::istringstream in(payload);
+  const std::uint64_t length = binary::Reader(in, path).u64();
+  nlohmann::json inputs = nlohmann::json::parse(payload.substr(8, length));
+  ASSERT_TRUE(inputs["output"].contains("compress"));
+  inputs["output"].erase("compress");
+  std::ostringstream out;
+  const std::string text = inputs.dump();
+  binary::put_u64(out, text.size());
+  out << text << payload.substr(8 + length);
+  io::write_framed(path, checkpoint, out.str());
+}
 
 // Resumes with `checkpoint` in place of the run's own; expects exit 2 saying `reason`, the manifest untouched.
 void expect_refused(const StoppedRun& run, const std::string& checkpoint, const std::string& reason,
@@ -82,6 +103,7 @@ TEST(CheckpointFile, ARunRecordedWithoutKeysAddedSinceResumesWhereTheyKeepTheirD
     EXPECT_EQ(manifest["inputs"]["output"]["compress"], false);
     manifest["inputs"]["output"].erase("compress");
     put(run.dir + "/manifest.json", manifest.dump(2));
+    drop_compress_from_checkpoint(run.dir + "/checkpoint.bin");
     return run;
   };
   const StoppedRun same = older("same");

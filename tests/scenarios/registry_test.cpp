@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 
 namespace sfrdem::testing {
 namespace {
@@ -36,17 +37,21 @@ TEST(Registry, EverySchemaKeyHasDocumentationAndADefaultOrIsRequired) {
 }
 
 // A run's recorded inputs are already resolved: read again they are the same, so a run this build
-// began always resumes. Checked on every shipped scene.
+// began always resumes. Checked on every shipped scene: the fast forms and the examples.
 TEST(Registry, RecordedInputsReadAgainAreUnchanged) {
-  int scenes = 0;
-  for (const auto& folder : std::filesystem::directory_iterator(std::string(SFRDEM_SOURCE_DIR) + "/scenarios")) {
-    const auto file = folder.path() / "fast.json";
-    if (!std::filesystem::exists(file)) continue;
+  const std::string source = SFRDEM_SOURCE_DIR;
+  std::vector<std::filesystem::path> files;
+  for (const auto& folder : std::filesystem::directory_iterator(source + "/scenarios"))
+    if (std::filesystem::exists(folder.path() / "fast.json")) files.push_back(folder.path() / "fast.json");
+  for (const auto& example : std::filesystem::directory_iterator(source + "/examples"))
+    if (example.path().extension() == ".json") files.push_back(example.path());
+  std::set<std::string> scenes;
+  for (const auto& file : files) {
     const nlohmann::json recorded = scenarios::load_scene_file(file.string()).config.json();
     EXPECT_EQ(scenarios::recorded_inputs_as_read_now(recorded), recorded) << file;
-    ++scenes;
+    scenes.insert(recorded["scenario"].get<std::string>());
   }
-  EXPECT_GE(scenes, 2);
+  EXPECT_EQ(scenes, (std::set<std::string>{"box", "couette", "silo"}));
 }
 
 // One bad input: it must be refused with the file, the JSON path and a reason.
