@@ -21,13 +21,16 @@ constexpr std::uint32_t kVelocitiesFlag = 1u;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8 + 8 + 4 + 24 + 24 + 8 + 24 + 8;
 constexpr std::size_t kChecksumBytes = 4;
 
-std::size_t record_bytes(bool with_velocities) { return 8 + 24 + (with_velocities ? 24 : 0) + 1; }
+std::size_t record_bytes(std::uint32_t version, bool with_velocities) {
+  return 8 + 24 + (version >= 2 ? 8 : 0) + (with_velocities ? 24 : 0) + 1;
+}
 
 void check_consistent(const SnapshotFrame& f) {
   const std::size_t n = f.positions.id.size();
-  if (f.positions.x.size() != n || f.group.size() != n || (f.with_velocities && f.velocities.size() != n) ||
+  if (f.positions.x.size() != n || f.group.size() != n || f.radius.size() != n ||
+      (f.with_velocities && f.velocities.size() != n) ||
       (!f.with_velocities && !f.velocities.empty()))
-    throw std::invalid_argument("snapshot frame: ids, positions, velocities and groups differ in number");
+    throw std::invalid_argument("snapshot frame: ids, positions, radii, velocities and groups differ in number");
 }
 
 }  // namespace
@@ -38,6 +41,7 @@ SnapshotFrame snapshot_of(const Simulation& simulation, bool with_velocities) {
   frame.with_velocities = with_velocities;
   if (with_velocities) frame.velocities = simulation.particles().v;
   frame.group = simulation.particles().group;
+  frame.radius = simulation.particles().radius;
   return frame;
 }
 
@@ -61,6 +65,7 @@ void write_snapshot(const std::string& path, const SnapshotFrame& frame) {
   for (std::size_t k = 0; k < p.size(); ++k) {
     put_u64(buffer, p.id[k]);
     put_vec3(buffer, p.x[k]);
+    put_f64(buffer, frame.radius[k]);
     if (frame.with_velocities) put_vec3(buffer, frame.velocities[k]);
     const char g = static_cast<char>(frame.group[k]);
     buffer.write(&g, 1);
@@ -95,8 +100,9 @@ SnapshotFrame read_snapshot(const std::string& path) {
   std::istringstream stream(bytes);
   binary::Reader in(stream, path);
   in.expect_tag(kMagic);
-  if (const auto version = in.u32(); version != kSnapshotFormatVersion)
-    fail("has snapshot format version " + std::to_string(version) + "; this build reads version " +
+  const std::uint32_t version = in.u32();
+  if (version != kSnapshotFormatVersion && version != 1)
+    fail("has snapshot format version " + std::to_string(version) + "; this build reads versions 1 to " +
          std::to_string(kSnapshotFormatVersion));
   const std::uint32_t flags = in.u32();
   if (flags & ~kVelocitiesFlag) fail("is corrupt (unknown flags " + std::to_string(flags) + ")");
@@ -115,7 +121,7 @@ SnapshotFrame read_snapshot(const std::string& path) {
   const std::uint64_t n = in.u64();
 
   // Check the length before allocating anything for n particles.
-  const std::size_t record = record_bytes(frame.with_velocities);
+  const std::size_t record = record_bytes(version, frame.with_velocities);
   const std::size_t body = bytes.size() - kHeaderBytes;
   if (n > (body / record) || body - n * record < kChecksumBytes)
     fail("is truncated: " + std::to_string(n) + " particles need " +
@@ -132,9 +138,11 @@ SnapshotFrame read_snapshot(const std::string& path) {
   p.x.resize(n);
   frame.group.resize(n);
   if (frame.with_velocities) frame.velocities.resize(n);
+  if (version >= 2) frame.radius.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     p.id[k] = in.u64();
     p.x[k] = in.vec3();
+    if (version >= 2) frame.radius[k] = in.f64();
     if (frame.with_velocities) frame.velocities[k] = in.vec3();
     char g;
     stream.read(&g, 1);

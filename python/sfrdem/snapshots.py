@@ -2,14 +2,17 @@
 
 The frames of the displacement measurement, written during the silo's drain or the Couette's shear
 every `measure.snapshot_every` tau, for `sfrdem remeasure` and for analysis like this. Format
-version 1 (io/snapshot_file.hpp; docs/results-folder.md, "snapshots/"), all little-endian:
+version 2 (io/snapshot_file.hpp; docs/results-folder.md, "snapshots/"), all little-endian:
 
-    char[8] "SFRDEMSN", u32 version (1), u32 flags (bit 0: velocities stored),
+    char[8] "SFRDEMSN", u32 version (2), u32 flags (bit 0: velocities stored),
     u64 step, f64 time (tau), u32 periodic axes (bit a: axis a periodic),
     f64[3] box lo, f64[3] box hi, f64 wedge angle (radians), f64[3] wedge centre,
-    u64 particle count n                                          -- a 124-byte header
-    n records: u64 id, f64[3] position, [f64[3] velocity], u8 group   -- 33 or 57 bytes each
+    u64 particle count n                                                    -- a 124-byte header
+    n records: u64 id, f64[3] position, f64 radius, [f64[3] velocity], u8 group  -- 41 or 65 bytes each
     u32 CRC-32 (zlib's) of every byte before it
+
+Version 1, which builds before 18 December 2026 wrote, is the same without the radius; it is read
+too, with `radius` None.
 
 The records are read in one step through a numpy structured dtype, so a frame of 100,000
 particles reads in milliseconds. A file is refused, as sfrdem refuses it, when its magic, version,
@@ -28,16 +31,19 @@ import numpy as np
 from .errors import MalformedFileError, missing_as_error
 
 MAGIC = b"SFRDEMSN"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
+READABLE_VERSIONS = (1, 2)
 VELOCITIES_FLAG = 1
 HEADER = struct.Struct("<8sII Q d I 3d 3d d 3d Q")
 CHECKSUM = struct.Struct("<I")
 GROUP_NAMES = ("mobile", "frozen", "driven")  # the group codes 0, 1, 2
 
 
-def record_dtype(with_velocities: bool) -> np.dtype:
-    """The packed little-endian layout of one particle record."""
+def record_dtype(with_velocities: bool, version: int = FORMAT_VERSION) -> np.dtype:
+    """The packed little-endian layout of one particle record of that format version."""
     fields = [("id", "<u8"), ("x", "<f8", (3,))]
+    if version >= 2:
+        fields.append(("radius", "<f8"))
     if with_velocities:
         fields.append(("v", "<f8", (3,)))
     fields.append(("group", "u1"))
@@ -63,6 +69,7 @@ class Snapshot:
     wedge_centre: tuple[float, float, float]
     id: np.ndarray  # (n,) uint64
     x: np.ndarray  # (n, 3) float64, in d
+    radius: np.ndarray | None  # (n,) float64 in d, or None for a version-1 file (which holds none)
     v: np.ndarray | None  # (n, 3) float64 in d/tau, or None when the file holds no velocities
     group: np.ndarray  # (n,) uint8: 0 mobile, 1 frozen, 2 driven (GROUP_NAMES)
 
@@ -88,14 +95,14 @@ def read_snapshot(path: str | Path) -> Snapshot:
     if len(data) < HEADER.size:
         raise refuse(f"is truncated ({len(data)} bytes, shorter than the {HEADER.size}-byte header)")
     (_, version, flags, step, time, axes, *box, count) = HEADER.unpack_from(data)
-    if version != FORMAT_VERSION:
-        raise refuse(f"has snapshot format version {version}; this reader reads version {FORMAT_VERSION}")
+    if version not in READABLE_VERSIONS:
+        raise refuse(f"has snapshot format version {version}; this reader reads versions 1 to {FORMAT_VERSION}")
     if flags & ~VELOCITIES_FLAG:
         raise refuse(f"is corrupt (unknown flags {flags})")
     if axes > 7:
         raise refuse(f"is corrupt (periodic-axis mask {axes})")
 
-    records = record_dtype(bool(flags & VELOCITIES_FLAG))
+    records = record_dtype(bool(flags & VELOCITIES_FLAG), version)
     expected = HEADER.size + count * records.itemsize + CHECKSUM.size
     if len(data) < expected:
         raise refuse(f"is truncated: {count} particles need {expected} bytes, the file has {len(data)}")
@@ -122,6 +129,7 @@ def read_snapshot(path: str | Path) -> Snapshot:
         wedge_centre=tuple(centre),
         id=np.ascontiguousarray(particles["id"], dtype=np.uint64),
         x=np.ascontiguousarray(particles["x"], dtype=np.float64),
+        radius=np.ascontiguousarray(particles["radius"], dtype=np.float64) if "radius" in records.names else None,
         v=np.ascontiguousarray(particles["v"], dtype=np.float64) if "v" in records.names else None,
         group=group,
     )

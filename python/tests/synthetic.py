@@ -44,8 +44,9 @@ def write_json(path: Path, content) -> None:
 
 
 def snapshot_bytes(*, step, time, periodic, box_lo, box_hi, wedge_angle, wedge_centre, ids, x, v=None, group,
-                   version=1) -> bytes:
-    """io/snapshot_file.cpp write_snapshot: the documented layout, one field at a time, then the CRC-32."""
+                   radius=None, version=2) -> bytes:
+    """io/snapshot_file.cpp write_snapshot: the documented layout, one field at a time, then the CRC-32.
+    Version 2 records hold a radius (0.5 d where none is given); version 1 records none."""
     out = bytearray(b"SFRDEMSN")
     out += struct.pack("<I", version)
     out += struct.pack("<I", 1 if v is not None else 0)
@@ -60,6 +61,8 @@ def snapshot_bytes(*, step, time, periodic, box_lo, box_hi, wedge_angle, wedge_c
     for k in range(len(ids)):
         out += struct.pack("<Q", int(ids[k]))
         out += struct.pack("<3d", *x[k])
+        if version >= 2:
+            out += struct.pack("<d", 0.5 if radius is None else float(radius[k]))
         if v is not None:
             out += struct.pack("<3d", *v[k])
         out += struct.pack("<B", int(group[k]))

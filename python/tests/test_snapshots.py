@@ -30,6 +30,7 @@ def frame_fields(n: int, with_velocities: bool, seed: int = 7) -> dict:
         ids=ids,
         x=random_doubles(rng, (n, 3)),
         v=random_doubles(rng, (n, 3)) if with_velocities else None,
+        radius=random_doubles(rng, n),
         group=rng.integers(0, 3, size=n),
     )
 
@@ -78,6 +79,7 @@ class SnapshotTest(unittest.TestCase):
                 np.testing.assert_array_equal(frame.id, fields["ids"])
                 self.assertEqual(frame.x.shape, (500, 3))
                 self.assertTrue(same_bits(frame.x, fields["x"]))
+                self.assertTrue(same_bits(frame.radius, fields["radius"]))
                 if with_velocities:
                     self.assertTrue(same_bits(frame.v, fields["v"]))
                 else:
@@ -85,6 +87,16 @@ class SnapshotTest(unittest.TestCase):
                 self.assertEqual(frame.group.dtype, np.uint8)
                 np.testing.assert_array_equal(frame.group, fields["group"])
                 self.assertEqual(len(frame), 500)
+
+    def test_a_version_1_file_is_read_without_radii(self):
+        # Runs begun before 18 December 2026 wrote version 1: the same frame, no radius per record.
+        fields = frame_fields(50, True)
+        old = read_snapshot(self.write(snapshot_bytes(**fields, version=1), "old.bin"))
+        new = read_snapshot(self.write(snapshot_bytes(**fields), "new.bin"))
+        self.assertIsNone(old.radius)
+        self.assertTrue(same_bits(old.x, new.x))
+        self.assertTrue(same_bits(old.v, new.v))
+        np.testing.assert_array_equal(old.id, new.id)
 
     def test_a_frame_without_particles_is_read(self):
         # A silo drained empty still writes its frames; they hold no records.
@@ -94,7 +106,7 @@ class SnapshotTest(unittest.TestCase):
 
     def test_a_changed_byte_in_a_record_fails_the_crc(self):
         data = bytearray(snapshot_bytes(**frame_fields(20, False)))
-        data[HEADER_BYTES + 33 * 5 + 12] ^= 0x01  # one bit of particle 5's x: still a valid double
+        data[HEADER_BYTES + 41 * 5 + 12] ^= 0x01  # one bit of particle 5's x: still a valid double
         self.assert_refused(bytes(data), "CRC-32")
 
     def test_a_changed_byte_in_the_header_fails_the_crc(self):
@@ -107,8 +119,8 @@ class SnapshotTest(unittest.TestCase):
         self.assert_refused(data, "magic")
 
     def test_another_format_version_is_refused_naming_it(self):
-        # A version-2 file has a valid checksum of its own: the version, not the CRC, must say why.
-        self.assert_refused(snapshot_bytes(**frame_fields(3, False), version=2), "version 2")
+        # A version-3 file has a valid checksum of its own: the version, not the CRC, must say why.
+        self.assert_refused(snapshot_bytes(**frame_fields(3, False), version=3), "version 3")
 
     def test_a_truncated_file_is_refused(self):
         data = snapshot_bytes(**frame_fields(10, True))

@@ -1,5 +1,6 @@
 // Snapshot files: an exact round trip, the frame of a live simulation, and a clear error naming the
 // file for every way a file can be wrong.
+#include "io/checksum.hpp"
 #include "io/config_error.hpp"
 #include "io/snapshot_file.hpp"
 
@@ -46,6 +47,7 @@ SnapshotFrame sample_frame(bool with_velocities) {
     f.positions.id.push_back((std::uint64_t{1} << 63) + k);
     f.positions.x.push_back(Vec3(awkward[k], awkward[(k + 1) % 5], awkward[(k + 2) % 5]));
     if (with_velocities) f.velocities.push_back(Vec3(awkward[(k + 3) % 5], -awkward[k], k));
+    f.radius.push_back(0.5 + awkward[(k + 4) % 5] * 1e-3);
     f.group.push_back(static_cast<Group>(k % 3));
   }
   return f;
@@ -67,8 +69,12 @@ void expect_identical(const SnapshotFrame& a, const SnapshotFrame& b) {
   ASSERT_EQ(a.velocities.size(), b.velocities.size());
   EXPECT_EQ(a.positions.id, b.positions.id);
   EXPECT_EQ(a.group, b.group);
+  ASSERT_EQ(a.radius.size(), b.radius.size());
   for (std::size_t k = 0; k < a.positions.size(); ++k) {
     EXPECT_TRUE(same_bits(a.positions.x[k], b.positions.x[k])) << k;
+    if (!a.radius.empty()) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.radius[k]), std::bit_cast<std::uint64_t>(b.radius[k])) << k;
+    }
     if (a.with_velocities) {
       EXPECT_TRUE(same_bits(a.velocities[k], b.velocities[k])) << k;
     }
@@ -105,8 +111,8 @@ TEST(SnapshotFile, RoundTripIsBitExactWithAndWithoutVelocities) {
     const std::string path = folder.file(with_velocities ? "v.snap" : "x.snap");
     write_snapshot(path, frame);
     expect_identical(frame, read_snapshot(path));
-    // Size is the documented layout: 124-byte header, 33 or 57 bytes per particle, 4-byte checksum.
-    EXPECT_EQ(fs::file_size(path), 124u + 5u * (with_velocities ? 57u : 33u) + 4u);
+    // Size is the documented layout: 124-byte header, 41 or 65 bytes per particle, 4-byte checksum.
+    EXPECT_EQ(fs::file_size(path), 124u + 5u * (with_velocities ? 65u : 41u) + 4u);
   }
   // No temporary file is left beside the target.
   EXPECT_EQ(std::distance(fs::directory_iterator(folder.path), fs::directory_iterator()), 2);
@@ -129,6 +135,7 @@ TEST(SnapshotFile, FrameOfALiveSimulation) {
   EXPECT_EQ(f.positions.x, s.particles().x);
   EXPECT_EQ(f.velocities, s.particles().v);
   EXPECT_EQ(f.group, s.particles().group);
+  EXPECT_EQ(f.radius, s.particles().radius);
   EXPECT_TRUE(snapshot_of(s, false).velocities.empty());
 }
 
@@ -147,9 +154,9 @@ TEST(SnapshotFile, WrongMagicVersionTruncationTrailingBytesAndCorruptionAreRepor
   expect_read_error(bad, "wrong magic");
 
   std::string future = bytes;
-  future[8] = 2;  // the version field follows the 8-byte magic
+  future[8] = 3;  // the version field follows the 8-byte magic
   write_bytes(bad, future);
-  expect_read_error(bad, "format version 2");
+  expect_read_error(bad, "format version 3");
 
   // Every cut is reported as truncated: each length through the header and the first particle,
   // then a spread of lengths to one byte short.
@@ -181,7 +188,38 @@ TEST(SnapshotFile, InconsistentFrameIsNotWritten) {
   SnapshotFrame f = sample_frame(true);
   f.velocities.pop_back();
   EXPECT_THROW(write_snapshot(folder.file("f.snap"), f), std::invalid_argument);
+  SnapshotFrame g = sample_frame(false);
+  g.radius.pop_back();
+  EXPECT_THROW(write_snapshot(folder.file("f.snap"), g), std::invalid_argument);
   EXPECT_FALSE(fs::exists(folder.file("f.snap")));
+}
+
+// The bytes an earlier build wrote for `frame`: format version 1, the same records without radii.
+std::string version_1_bytes(const SnapshotFrame& frame, const std::string& version_2) {
+  const std::size_t record = frame.with_velocities ? 65 : 41, n = frame.positions.size();
+  std::string out = version_2.substr(0, 124);
+  out[8] = 1;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string r = version_2.substr(124 + k * record, record);
+    out += r.substr(0, 32) + r.substr(40);  // id and position, then what follows the radius
+  }
+  const std::uint32_t crc = crc32_of(out.data(), out.size());
+  for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((crc >> (8 * k)) & 0xffu));
+  return out;
+}
+
+TEST(SnapshotFile, AVersionOneFileIsReadWithoutRadii) {
+  TempFolder folder;
+  for (bool with_velocities : {false, true}) {
+    const SnapshotFrame frame = sample_frame(with_velocities);
+    const std::string path = folder.file("v2.snap"), old = folder.file("v1.snap");
+    write_snapshot(path, frame);
+    write_bytes(old, version_1_bytes(frame, read_bytes(path)));
+    EXPECT_EQ(fs::file_size(old), 124u + 5u * (with_velocities ? 57u : 33u) + 4u);
+    SnapshotFrame expected = frame;
+    expected.radius.clear();
+    expect_identical(expected, read_snapshot(old));
+  }
 }
 
 }  // namespace
