@@ -141,6 +141,10 @@ class Simulation {
   void load_state(std::istream& in);
 
  private:
+  // The checkpointed state as one list of fields, which save_state writes and load_state reads
+  // through the same code (simulation_state.cpp): Self is a const Simulation or a Simulation.
+  template <class Fields, class Self>
+  static void state_fields(Fields& f, Self& s);
   void advance(bool begin_next);
   template <class Law> void compute_forces(bool update_history, bool integrate, bool begin_next);
   template <class Law, bool kUpdateHistory> void compute_block_pairs(const Law& law, int block);

@@ -1,4 +1,6 @@
-// Exact binary state of a Simulation, for checkpoints: everything that influences later steps.
+// Exact binary state of a Simulation, for checkpoints: everything that influences later steps. The
+// fields are listed once (Simulation::state_fields); saving walks the list with StateOut, loading
+// with StateIn, so the two can never disagree about order or width.
 #include "engine/simulation.hpp"
 
 #include <algorithm>
@@ -6,6 +8,7 @@
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace sfrdem {
@@ -15,133 +18,165 @@ constexpr char kMagic[8] = {'S', 'F', 'R', 'D', 'E', 'M', 'S', 'T'};
 // 7: the last step's health sample (a resumed run's first checks read it before its first step).
 constexpr std::uint32_t kFormatVersion = 7;
 
-template <class T>
-void put(std::ostream& out, const T& value) {
-  // Plain values and Eigen fixed-size vectors: their bytes are their value.
-  out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+// Writes each field as its bytes (plain values and Eigen fixed-size vectors: their bytes are their
+// value), arrays with their length first.
+struct StateOut {
+  std::ostream& out;
+
+  template <class T>
+  void value(const T& v) {
+    out.write(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void array(const std::vector<T>& values) {
+    value<std::uint64_t>(values.size());
+    if (!values.empty()) out.write(reinterpret_cast<const char*>(values.data()), sizeof(T) * values.size());
+  }
+  void int32(int v) { value<std::int32_t>(v); }
+  // A count that load_state requires to equal the simulation's own (its walls).
+  void same_int32(int v, const char*) { int32(v); }
+  void text(const std::string& s) { array(std::vector<char>(s.begin(), s.end())); }
+  template <class T, class Each>
+  void records(const std::vector<T>& items, Each each) {
+    value<std::uint64_t>(items.size());
+    for (const T& item : items) each(*this, item);
+  }
+  void monitor(const HealthMonitor& m) {
+    array(std::vector<HealthMonitor::Sample>(m.window().begin(), m.window().end()));
+    value(m.steps_seen());
+  }
+};
+
+// Reads the fields back in the same order, refusing a short or implausible file.
+struct StateIn {
+  std::istream& in;
+
+  template <class T>
+  void value(T& v) {
+    in.read(reinterpret_cast<char*>(&v), sizeof(T));
+    if (!in) throw std::runtime_error("checkpoint is truncated");
+  }
+  template <class T>
+  void array(std::vector<T>& values) {
+    std::uint64_t n = 0;
+    value(n);
+    if (n > (std::uint64_t{1} << 36)) throw std::runtime_error("checkpoint is corrupt (implausible array size)");
+    values.resize(n);
+    if (n) in.read(reinterpret_cast<char*>(values.data()), sizeof(T) * n);
+    if (!in) throw std::runtime_error("checkpoint is truncated");
+  }
+  void int32(int& v) {
+    std::int32_t x = 0;
+    value(x);
+    v = x;
+  }
+  void same_int32(int v, const char* mismatch) {
+    std::int32_t x = 0;
+    value(x);
+    if (x != v) throw std::runtime_error(mismatch);
+  }
+  void text(std::string& s) {
+    std::vector<char> chars;
+    array(chars);
+    s.assign(chars.begin(), chars.end());
+  }
+  template <class T, class Each>
+  void records(std::vector<T>& items, Each each) {
+    std::uint64_t n = 0;
+    value(n);
+    if (n > (std::uint64_t{1} << 36)) throw std::runtime_error("checkpoint is corrupt (implausible array size)");
+    items.resize(n);
+    for (T& item : items) each(*this, item);
+  }
+  void monitor(HealthMonitor& m) {
+    std::vector<HealthMonitor::Sample> window;
+    array(window);
+    std::uint64_t steps_seen = 0;
+    value(steps_seen);
+    m.restore(std::deque<HealthMonitor::Sample>(window.begin(), window.end()), steps_seen);
+  }
+};
+
+// A particle waiting to be inserted, field by field (the struct's padding is not state).
+template <class Fields, class Particle>
+void particle_fields(Fields& f, Particle& q) {
+  f.value(q.id);
+  f.value(q.x);
+  f.value(q.v);
+  f.value(q.omega);
+  f.value(q.radius);
+  f.value(q.mass);
+  f.value(q.group);
 }
-template <class T>
-void put_vector(std::ostream& out, const std::vector<T>& values) {
-  put<std::uint64_t>(out, values.size());
-  if (!values.empty()) out.write(reinterpret_cast<const char*>(values.data()), sizeof(T) * values.size());
-}
-template <class T>
-T get(std::istream& in) {
-  T value;
-  in.read(reinterpret_cast<char*>(&value), sizeof(T));
-  if (!in) throw std::runtime_error("checkpoint is truncated");
-  return value;
-}
-template <class T>
-void get_vector(std::istream& in, std::vector<T>& values) {
-  const auto n = get<std::uint64_t>(in);
-  if (n > (std::uint64_t{1} << 36)) throw std::runtime_error("checkpoint is corrupt (implausible array size)");
-  values.resize(n);
-  if (n) in.read(reinterpret_cast<char*>(values.data()), sizeof(T) * n);
-  if (!in) throw std::runtime_error("checkpoint is truncated");
-}
-void put_particle(std::ostream& out, const ParticleState& q) {
-  put(out, q.id);
-  put(out, q.x);
-  put(out, q.v);
-  put(out, q.omega);
-  put(out, q.radius);
-  put(out, q.mass);
-  put(out, q.group);
-}
-void put_health(std::ostream& out, const StepHealth& h) {
-  put(out, h.max_overlap_fraction);
-  put(out, h.overlap_id_i);
-  put(out, h.overlap_id_j);
-  std::vector<char> wall(h.overlap_wall.begin(), h.overlap_wall.end());
-  put_vector(out, wall);
-  put(out, h.overlap_position);
-  put(out, h.max_speed_squared);
-  put(out, h.fastest_id);
-  put(out, h.non_finite);
-  put(out, h.non_finite_id);
-  put(out, h.non_finite_position);
-  put(out, h.kinetic_energy);
-}
-StepHealth get_health(std::istream& in) {
-  StepHealth h;
-  h.max_overlap_fraction = get<double>(in);
-  h.overlap_id_i = get<std::uint64_t>(in);
-  h.overlap_id_j = get<std::uint64_t>(in);
-  std::vector<char> wall;
-  get_vector(in, wall);
-  h.overlap_wall.assign(wall.begin(), wall.end());
-  h.overlap_position = get<Vec3>(in);
-  h.max_speed_squared = get<double>(in);
-  h.fastest_id = get<std::uint64_t>(in);
-  h.non_finite = get<bool>(in);
-  h.non_finite_id = get<std::uint64_t>(in);
-  h.non_finite_position = get<Vec3>(in);
-  h.kinetic_energy = get<double>(in);
-  return h;
-}
-ParticleState get_particle(std::istream& in) {
-  ParticleState q;
-  q.id = get<std::uint64_t>(in);
-  q.x = get<Vec3>(in);
-  q.v = get<Vec3>(in);
-  q.omega = get<Vec3>(in);
-  q.radius = get<double>(in);
-  q.mass = get<double>(in);
-  q.group = get<Group>(in);
-  return q;
+
+template <class Fields, class Health>
+void health_fields(Fields& f, Health& h) {
+  f.value(h.max_overlap_fraction);
+  f.value(h.overlap_id_i);
+  f.value(h.overlap_id_j);
+  f.text(h.overlap_wall);
+  f.value(h.overlap_position);
+  f.value(h.max_speed_squared);
+  f.value(h.fastest_id);
+  f.value(h.non_finite);
+  f.value(h.non_finite_id);
+  f.value(h.non_finite_position);
+  f.value(h.kinetic_energy);
 }
 }  // namespace
+
+template <class Fields, class Self>
+void Simulation::state_fields(Fields& f, Self& s) {
+  f.value(s.settings_.dt);
+  f.value(s.settings_.pair);
+  f.value(s.settings_.viscous_damping);
+  f.value(s.time_);
+  f.value(s.step_);
+  f.value(s.removed_);
+  f.value(s.next_id_);
+  f.value(s.rebuild_needed_);
+  f.same_int32(s.wall_slots_, "state file was written for another set of walls");
+  auto& p = s.particles_;
+  f.array(p.id);
+  f.array(p.radius);
+  f.array(p.mass);
+  f.array(p.inv_mass);
+  f.array(p.group);
+  f.array(p.x);
+  f.array(p.v);
+  f.array(p.omega);
+  f.array(p.f);
+  f.array(p.torque);
+  f.array(s.wall_shear_);
+  f.array(s.wall_touching_);
+  f.array(s.driven_origin_);
+  f.array(s.driven_start_);
+  f.array(s.x_at_build_);
+  f.array(s.wall_shift_at_build_);
+  f.array(s.list_.offset);
+  f.array(s.list_.partner);
+  f.array(s.list_.shear);
+  f.array(s.list_.touching);
+  f.value(s.layout_.coordinate);
+  f.value(s.layout_.centre);
+  f.value(s.layout_.lo);
+  f.value(s.layout_.width);
+  f.int32(s.layout_.count);
+  f.value(s.layout_.cyclic);
+  f.array(s.layout_.start);
+  f.records(s.pending_insertions_, [](auto& fields, auto& q) { particle_fields(fields, q); });
+  f.array(s.pending_removal_);
+  f.value(s.stats_);
+  f.monitor(s.monitor_);
+  health_fields(f, s.health_);
+}
 
 void Simulation::save_state(std::ostream& out) const {
   if (next_begun_) throw std::logic_error("the state is in the middle of a step (a health check failed inside run())");
   out.write(kMagic, sizeof kMagic);
-  put(out, kFormatVersion);
-  put(out, settings_.dt);
-  put(out, settings_.pair);
-  put(out, settings_.viscous_damping);
-  put(out, time_);
-  put(out, step_);
-  put(out, removed_);
-  put(out, next_id_);
-  put(out, rebuild_needed_);
-  put<std::int32_t>(out, wall_slots_);
-  const auto& p = particles_;
-  put_vector(out, p.id);
-  put_vector(out, p.radius);
-  put_vector(out, p.mass);
-  put_vector(out, p.inv_mass);
-  put_vector(out, p.group);
-  put_vector(out, p.x);
-  put_vector(out, p.v);
-  put_vector(out, p.omega);
-  put_vector(out, p.f);
-  put_vector(out, p.torque);
-  put_vector(out, wall_shear_);
-  put_vector(out, wall_touching_);
-  put_vector(out, driven_origin_);
-  put_vector(out, driven_start_);
-  put_vector(out, x_at_build_);
-  put_vector(out, wall_shift_at_build_);
-  put_vector(out, list_.offset);
-  put_vector(out, list_.partner);
-  put_vector(out, list_.shear);
-  put_vector(out, list_.touching);
-  put(out, layout_.coordinate);
-  put(out, layout_.centre);
-  put(out, layout_.lo);
-  put(out, layout_.width);
-  put<std::int32_t>(out, layout_.count);
-  put(out, layout_.cyclic);
-  put_vector(out, layout_.start);
-  put<std::uint64_t>(out, pending_insertions_.size());
-  for (const auto& q : pending_insertions_) put_particle(out, q);
-  put_vector(out, pending_removal_);
-  put(out, stats_);
-  const std::vector<HealthMonitor::Sample> window(monitor_.window().begin(), monitor_.window().end());
-  put_vector(out, window);
-  put(out, monitor_.steps_seen());
-  put_health(out, health_);
+  StateOut fields{out};
+  fields.value(kFormatVersion);
+  state_fields(fields, *this);
   if (!out) throw std::runtime_error("could not write the simulation state");
 }
 
@@ -149,56 +184,14 @@ void Simulation::load_state(std::istream& in) {
   char magic[sizeof kMagic];
   in.read(magic, sizeof magic);
   if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw std::runtime_error("not an sfrdem state file");
-  if (get<std::uint32_t>(in) != kFormatVersion) throw std::runtime_error("state file has another format version");
-  settings_.dt = get<double>(in);
-  settings_.pair = get<ContactCoefficients>(in);
-  settings_.viscous_damping = get<double>(in);
-  time_ = get<double>(in);
+  StateIn fields{in};
+  std::uint32_t version = 0;
+  fields.value(version);
+  if (version != kFormatVersion) throw std::runtime_error("state file has another format version");
+  state_fields(fields, *this);
   next_begun_ = false;
-  step_ = get<std::uint64_t>(in);
-  removed_ = get<std::uint64_t>(in);
-  next_id_ = get<std::uint64_t>(in);
-  rebuild_needed_ = get<bool>(in);
-  if (get<std::int32_t>(in) != wall_slots_)
-    throw std::runtime_error("state file was written for another set of walls");
-  auto& p = particles_;
-  get_vector(in, p.id);
-  get_vector(in, p.radius);
-  get_vector(in, p.mass);
-  get_vector(in, p.inv_mass);
-  get_vector(in, p.group);
-  get_vector(in, p.x);
-  get_vector(in, p.v);
-  get_vector(in, p.omega);
-  get_vector(in, p.f);
-  get_vector(in, p.torque);
-  get_vector(in, wall_shear_);
-  get_vector(in, wall_touching_);
-  get_vector(in, driven_origin_);
-  get_vector(in, driven_start_);
-  get_vector(in, x_at_build_);
-  get_vector(in, wall_shift_at_build_);
-  get_vector(in, list_.offset);
-  get_vector(in, list_.partner);
-  get_vector(in, list_.shear);
-  get_vector(in, list_.touching);
-  layout_.coordinate = get<BlockCoordinate>(in);
-  layout_.centre = get<Vec3>(in);
-  layout_.lo = get<double>(in);
-  layout_.width = get<double>(in);
-  layout_.count = get<std::int32_t>(in);
-  layout_.cyclic = get<bool>(in);
-  get_vector(in, layout_.start);
-  pending_insertions_.resize(get<std::uint64_t>(in));
-  for (auto& q : pending_insertions_) q = get_particle(in);
-  get_vector(in, pending_removal_);
   removals_pending_ = std::find(pending_removal_.begin(), pending_removal_.end(), 1) != pending_removal_.end();
-  stats_ = get<RunStatistics>(in);
-  std::vector<HealthMonitor::Sample> window;
-  get_vector(in, window);
-  const auto steps_seen = get<std::uint64_t>(in);
-  monitor_.restore(std::deque<HealthMonitor::Sample>(window.begin(), window.end()), steps_seen);
-  health_ = get_health(in);
+  const auto& p = particles_;
   const std::size_t n = p.id.size();
   if (p.x.size() != n || x_at_build_.size() != n || list_.offset.size() != n + 1 || wall_shear_.size() != n * wall_slots_ || wall_touching_.size() != n || driven_origin_.size() != n || driven_start_.size() != n ||
       layout_.start.size() != static_cast<std::size_t>(layout_.count) + 1 || layout_.start.back() != n ||
