@@ -1,7 +1,8 @@
 // The layers of docs/architecture.md hold: each library folder includes only the folders beneath it
 // (engine and sfr nothing of the project's, measure engine and sfr, io those and measure, scenarios
-// all of them), and no library includes the program's app/. A file that breaks the rule is named with
-// its line.
+// all of them), and no library includes the program's app/; and no code outside a scene's own
+// folder names a scene, but for the exceptions listed below with their reasons. A file that breaks
+// a rule is named with its line.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -47,6 +48,41 @@ TEST(Layers, EachLibraryIncludesOnlyTheLayersBeneathIt) {
     }
   }
   EXPECT_GT(files, 100);
+}
+
+// Files outside the scenes' folders that may name a scene, and why. Shrink this list; never grow it
+// without a reason a reviewer would accept.
+const std::map<std::string, std::string> kMayNameAScene = {
+    {"app/sfr_command.cpp", "the SFR's own geometries (sfrdem sfr couette | silo), not scenes"},
+    {"app/sfr_output.cpp", "the SFR's own geometries, as above"},
+    {"scenarios/scenario.hpp", "a comment's example of a scene name"},
+    {"scenarios/campaign/throughput_calibration.cpp", "measures the engine's speed on a box scene of its own"},
+    {"python/sfrdem/metrics.py", "repeats the scenes' C++ metrics for runs outside campaigns (issue 17)"},
+};
+
+TEST(Layers, NoCodeOutsideASceneFolderNamesAScene) {
+  static const std::regex scene_name(R"re("(couette|silo|box)")re");
+  const std::set<std::string> scene_files = {"scenarios/box_scenario.cpp"};
+  int files = 0;
+  for (const char* folder : {"app", "engine", "io", "measure", "sfr", "scenarios", "python/sfrdem"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(kSource / folder)) {
+      const std::string ext = entry.path().extension().string();
+      if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp" && ext != ".py")) continue;
+      const std::string file = fs::relative(entry.path(), kSource).string();
+      if (file.rfind("scenarios/couette/", 0) == 0 || file.rfind("scenarios/silo/", 0) == 0 || scene_files.count(file) ||
+          kMayNameAScene.count(file))
+        continue;
+      ++files;
+      std::ifstream in(entry.path());
+      std::string line;
+      for (int number = 1; std::getline(in, line); ++number)
+        EXPECT_FALSE(std::regex_search(line, scene_name))
+            << file << ":" << number << " names a scene outside its folder: give the scene a hook instead "
+            << "(scenarios/scene_reporting.hpp, docs/architecture.md)\n  " << line;
+    }
+  }
+  EXPECT_GT(files, 100);
+  for (const auto& [file, reason] : kMayNameAScene) EXPECT_TRUE(fs::exists(kSource / file)) << file << ": " << reason;
 }
 
 }  // namespace
