@@ -10,6 +10,7 @@
 #include "scenarios/run/interrupt.hpp"
 #include "scenarios/run/run_cost.hpp"
 #include "scenarios/scene_builder.hpp"
+#include "scenarios/state_fields.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -301,42 +302,31 @@ PourSettings ChapterScene::pour_settings() const {
   return pour;
 }
 
+template <class Fields, class Self>
+void ChapterScene::state_fields(Fields& f, Self& s) {
+  f.u64(s.phase_);
+  f.optional(s.pourer_, s.phase_ == kFill, [&] { return std::make_unique<Pourer>(s.pour_settings(), 0.0); });
+  f.f64(s.settle_until_);
+  f.f64(s.settled_time_);
+  f.u64(s.packing_stats_.particles);
+  f.f64(s.packing_stats_.bed_height);
+  f.f64(s.packing_stats_.bulk_fraction);
+  f.f64(s.packing_stats_.mean_fraction);
+  f.f64(s.packing_stats_.kinetic_energy_per_particle);
+  f.f64(s.next_thermo_);
+  f.object(s.thermo_.table());
+  f.object(*s.outputs_);
+}
+
 void ChapterScene::save_state(std::ostream& out) const {
-  binary::put_u64(out, static_cast<std::uint64_t>(phase_));
-  const bool pouring = phase_ == kFill && pourer_;
-  binary::put_u64(out, pouring ? 1 : 0);
-  if (pouring) pourer_->save(out);
-  binary::put_f64(out, settle_until_);
-  binary::put_f64(out, settled_time_);
-  binary::put_u64(out, packing_stats_.particles);
-  binary::put_f64(out, packing_stats_.bed_height);
-  binary::put_f64(out, packing_stats_.bulk_fraction);
-  binary::put_f64(out, packing_stats_.mean_fraction);
-  binary::put_f64(out, packing_stats_.kinetic_energy_per_particle);
-  binary::put_f64(out, next_thermo_);
-  thermo_.table().save(out);
-  outputs_->save(out);
+  SceneFieldsOut fields{out};
+  state_fields(fields, *this);
   save_scene_state(out);
 }
 
 void ChapterScene::load_state(std::istream& in) {
-  binary::Reader r(in, "checkpoint");
-  phase_ = static_cast<int>(r.u64());
-  pourer_.reset();
-  if (r.u64()) {
-    pourer_ = std::make_unique<Pourer>(pour_settings(), 0.0);
-    pourer_->load(in);
-  }
-  settle_until_ = r.f64();
-  settled_time_ = r.f64();
-  packing_stats_.particles = r.u64();
-  packing_stats_.bed_height = r.f64();
-  packing_stats_.bulk_fraction = r.f64();
-  packing_stats_.mean_fraction = r.f64();
-  packing_stats_.kinetic_energy_per_particle = r.f64();
-  next_thermo_ = r.f64();
-  thermo_.table().load(in);
-  outputs_->load(in);
+  SceneFieldsIn fields(in, "checkpoint");
+  state_fields(fields, *this);
   load_scene_state(in);
 }
 

@@ -79,6 +79,10 @@ class ChapterScene : public Scenario {
   PourSettings pour_settings() const;
   void save_state(std::ostream& out) const;
   void load_state(std::istream& in);
+  // The checkpointed fields of the packing phases, listed once for save_state and load_state
+  // (scenarios/state_fields.hpp); Self is a const ChapterScene or a ChapterScene.
+  template <class Fields, class Self>
+  static void state_fields(Fields& f, Self& s);
   void record_thermo(const Simulation& simulation);
 
   io::Config config_;

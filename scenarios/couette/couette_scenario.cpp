@@ -18,6 +18,7 @@
 #include "scenarios/comparison/sfr_settings.hpp"
 #include "scenarios/couette/couette_reporting.hpp"
 #include "scenarios/scene_schema.hpp"
+#include "scenarios/state_fields.hpp"
 #include "sfr/profile_fits.hpp"
 
 #include <fmt/format.h>
@@ -245,28 +246,26 @@ class CouetteScenario : public ChapterScene {
     }
   }
 
+  // The shear's checkpointed fields, listed once (scenarios/state_fields.hpp).
+  template <class Fields, class Self>
+  static void shear_fields(Fields& f, Self& s) {
+    f.f64(s.t_shear_);
+    f.f64(s.next_frame_);
+    f.u64(s.carved_.removed);
+    f.u64(s.carved_.frozen);
+    f.u64(s.carved_.driven);
+    f.u64(s.carved_.mobile);
+    // Their bins follow from the start of the shear, read just above.
+    f.remade(s.profiles_, [&] { return std::make_unique<CouetteVelocityProfiles>(s.profile_settings(s.t_shear_)); });
+    f.remade(s.history_, [&] { return std::make_unique<CouetteVelocityProfiles>(s.history_settings(s.t_shear_)); });
+  }
   void save_scene_state(std::ostream& out) const override {
-    binary::put_f64(out, t_shear_);
-    binary::put_f64(out, next_frame_);
-    binary::put_u64(out, carved_.removed);
-    binary::put_u64(out, carved_.frozen);
-    binary::put_u64(out, carved_.driven);
-    binary::put_u64(out, carved_.mobile);
-    profiles_->save(out);
-    history_->save(out);
+    SceneFieldsOut fields{out};
+    shear_fields(fields, *this);
   }
   void load_scene_state(std::istream& in) override {
-    binary::Reader r(in, "checkpoint (couette)");
-    t_shear_ = r.f64();
-    next_frame_ = r.f64();
-    carved_.removed = r.u64();
-    carved_.frozen = r.u64();
-    carved_.driven = r.u64();
-    carved_.mobile = r.u64();
-    profiles_ = std::make_unique<CouetteVelocityProfiles>(profile_settings(t_shear_));
-    profiles_->load(in);
-    history_ = std::make_unique<CouetteVelocityProfiles>(history_settings(t_shear_));
-    history_->load(in);
+    SceneFieldsIn fields(in, "checkpoint (couette)");
+    shear_fields(fields, *this);
   }
 
   void write_results(const std::string& dir, nlohmann::json& results) override;

@@ -17,6 +17,7 @@
 #include "scenarios/comparison/silo_comparison.hpp"
 #include "scenarios/packing/sphere_placer.hpp"
 #include "scenarios/scene_schema.hpp"
+#include "scenarios/state_fields.hpp"
 #include "scenarios/silo/silo_reporting.hpp"
 #include "sfr/profile_fits.hpp"
 
@@ -192,25 +193,25 @@ class SiloScenario : public ChapterScene {
     }
   }
 
+  // The drain's checkpointed fields, listed once (scenarios/state_fields.hpp).
+  template <class Fields, class Self>
+  static void drain_fields(Fields& f, Self& s) {
+    f.f64(s.t_open_);
+    f.f64(s.next_frame_);
+    f.f64(s.next_flow_record_);
+    f.u64(s.reinserted_);
+    f.u64_through([&] { return s.reinsert_random_.state(); }, [&](auto state) { s.reinsert_random_.set_state(state); });
+    // Its bins follow from the opening time, read just above.
+    f.remade(s.profiles_, [&] { return std::make_unique<SiloVelocityProfiles>(s.profile_settings(s.t_open_)); });
+    f.object(s.flow_);
+  }
   void save_scene_state(std::ostream& out) const override {
-    binary::put_f64(out, t_open_);
-    binary::put_f64(out, next_frame_);
-    binary::put_f64(out, next_flow_record_);
-    binary::put_u64(out, reinserted_);
-    binary::put_u64(out, reinsert_random_.state());
-    profiles_->save(out);
-    flow_.save(out);
+    SceneFieldsOut fields{out};
+    drain_fields(fields, *this);
   }
   void load_scene_state(std::istream& in) override {
-    binary::Reader r(in, "checkpoint (silo)");
-    t_open_ = r.f64();
-    next_frame_ = r.f64();
-    next_flow_record_ = r.f64();
-    reinserted_ = r.u64();
-    reinsert_random_.set_state(r.u64());
-    profiles_ = std::make_unique<SiloVelocityProfiles>(profile_settings(t_open_));
-    profiles_->load(in);
-    flow_.load(in);
+    SceneFieldsIn fields(in, "checkpoint (silo)");
+    drain_fields(fields, *this);
   }
 
   void write_results(const std::string& dir, nlohmann::json& results) override;
