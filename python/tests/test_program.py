@@ -2,8 +2,9 @@
 
     SFRDEM_BINARY=build/sfrdem /usr/bin/python3 -m unittest discover -s python/tests -t python
 
-A tiny silo (about 4 s) and a campaign of two tinier ones (about 3 s) are run once each, on one
-thread, without plots (SFRDEM_SCRIPTS pointing nowhere).
+A tiny silo (about 4 s), a campaign of two tinier ones (about 3 s), and campaigns of two tiny Couette
+cells (about 6 s) and two boxes are run once each, on one thread, without plots (SFRDEM_SCRIPTS
+pointing nowhere).
 """
 
 import json
@@ -41,6 +42,28 @@ QUICK_SILO = {
     "measure": {"window_start": 1, "window_end": 3, "blocks": 2, "snapshot_every": 0.5, "heights": [1.5, 3],
                 "width_heights": [1, 2, 3], "write_snapshots": False},
     "output": {"checkpoint_every": 1, "thermo_every": 0.5},
+}
+
+# tests/scenarios/scene_fixtures.hpp tiny_couette(), sheared 1 tau: about 600 particles, 3 s a case.
+TINY_COUETTE = {
+    "scenario": "couette", "time": {"dt": 2e-4},
+    "geometry": {"container_radius": 17, "inner_radius": 10, "outer_radius": 15, "band_thickness": 2,
+                 "frozen_thickness": 2, "wedge_angle": 60},
+    "particles": {"count": 4600},
+    "packing": {"method": "generate", "settle_ke": 1e-4},
+    "shear": {"angular_velocity": 0.1, "duration": 1},
+    "measure": {"window_start": 0, "window_end": 1, "snapshot_every": 0.25, "slice_lo": 1, "slice_hi": 3.5,
+                "height_slices": [1, 2], "fit_lo": 11, "fit_hi": 14, "write_snapshots": False},
+    "output": {"checkpoint_every": 0},
+}
+
+# A box of spheres on a floor: a scene that reports only its results and cost.
+TINY_BOX = {
+    "scenario": "box",
+    "box": {"lo": [0, 0, 0], "hi": [6, 6, 10], "periodic": [True, True, False]},
+    "particles": {"source": "lattice", "lattice": {"lo": [0, 0, 0], "hi": [6, 6, 4], "spacing": 1.0}},
+    "walls": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1]}],
+    "run": {"steps": 200},
 }
 
 
@@ -173,6 +196,38 @@ class CampaignTest(ProgramTest):
             self.assertEqual(case.metrics, written[case.id]["metrics"])
             self.assertEqual(case.folder, self.campaign.folder / written[case.id]["folder"])
             self.assertEqual(case.packing_from, written[case.id]["packing_from"])
+
+
+
+@NEEDS_BINARY
+class OtherScenesCampaignTest(ProgramTest):
+    """metrics.py repeats the scenes' C++ metrics (scenarios/*/..._reporting.cpp): for the Couette and
+    the box too, the package's metrics of each case must be campaign.json's."""
+
+    @classmethod
+    def setUpClass(cls):
+        folder = cls.make_folder()
+        cls.campaigns = {}
+        for name, base, vary in (("couette", TINY_COUETTE, {"seed": [1, 2]}), ("box", TINY_BOX, {"run.steps": [100, 200]})):
+            campaign = {"campaign": name, "base": base, "vary": vary}
+            (folder / f"{name}.json").write_text(json.dumps(campaign))
+            sfrdem(folder, "sweep", f"{name}.json", "--out", name, "--jobs", "1", "--threads", "1", "--throughput", "1e7")
+            cls.campaigns[name] = Campaign(folder / name)
+
+    def test_the_case_metrics_are_those_of_campaign_json(self):
+        for name, campaign in self.campaigns.items():
+            written = {entry["id"]: entry for entry in campaign.results["cases"]}
+            for case in campaign.cases:
+                with self.subTest(scene=name, case=case.id):
+                    self.assertEqual(case.status, "finished")
+                    self.assertEqual(case.metrics, written[case.id]["metrics"])
+
+    def test_the_couette_cases_measured_a_half_width_and_the_box_cases_their_cost(self):
+        for case in self.campaigns["couette"].cases:
+            self.assertGreater(case.metrics["half_width_dem"], 0)
+        for case in self.campaigns["box"].cases:
+            steps = case.parameters["run.steps"]
+            self.assertEqual(case.metrics["cost"]["particle_steps"], steps * case.metrics["particles"])
 
 
 if __name__ == "__main__":
