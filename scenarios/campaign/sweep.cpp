@@ -76,6 +76,48 @@ Throughput throughput_for(const SweepOptions& o, const Campaign& campaign, const
   return calibrate_throughput(campaign.cases.front().scene, threads);
 }
 
+// --emit-slurm's folder, else --out, else results/<campaign file stem>.
+std::string campaign_root(const SweepOptions& o) {
+  if (!o.slurm_dir.empty()) return o.slurm_dir;
+  if (!o.out.empty()) return o.out;
+  return (fs::path("results") / fs::path(o.campaign_file).stem()).string();
+}
+
+// A folder that holds another campaign is never written into.
+void refuse_another_campaign(const CampaignLayout& layout, const Campaign& campaign) {
+  if (!fs::exists(layout.manifest_file())) return;
+  const json previous = io::read_json_file(layout.manifest_file());
+  if (previous.value("campaign", "") != campaign.spec.name)
+    throw io::ConfigError(layout.root, "", "holds campaign '" + previous.value("campaign", "") + "', not '" +
+                                               campaign.spec.name + "': use another --out");
+}
+
+// --report-only: campaign.json and report.md from the cases as they are.
+int report_only(const Campaign& campaign, const CampaignLayout& layout) {
+  if (!fs::exists(layout.root)) throw io::ConfigError(layout.root, "", "holds no campaign to report on");
+  const json results = write_campaign_report(campaign, layout);
+  std::size_t finished = 0;
+  for (const auto& c : results["cases"]) finished += c["status"] == "finished" ? 1 : 0;
+  std::cout << "campaign report of " << finished << " finished case" << (finished == 1 ? "" : "s") << " of "
+            << campaign.cases.size() << ": " << layout.root << "/report.md, " << layout.root << "/campaign.json\n";
+  return 0;
+}
+
+// --emit-slurm: the manifest, the case files and a job array whose time limit fits the longest case.
+int emit_slurm(const Campaign& campaign, const CampaignLayout& layout, json manifest, const CostEstimate& cost,
+               const SweepOptions& o, int threads) {
+  manifest["status"] = "emitted for Slurm";
+  manifest["updated"] = utc_now();
+  write_json(layout.manifest_file(), manifest);
+  double longest = 0.0;
+  for (const double s : cost.case_seconds) longest = std::max(longest, std::isfinite(s) ? s : 0.0);
+  write_slurm_files(campaign, layout, {o.program, fs::absolute(o.campaign_file).lexically_normal().string(), threads, longest});
+  std::cout << "Slurm job array written to " << layout.root << "/sweep.slurm; submit it with " << layout.root
+            << "/submit.sh (the report follows with `sfrdem sweep " << o.campaign_file << " --out " << layout.root
+            << " --report-only`)\n";
+  return 0;
+}
+
 }  // namespace
 
 int run_sweep(const SweepOptions& o) { return run_campaign(read_campaign_file(o.campaign_file), o); }
@@ -83,16 +125,9 @@ int run_sweep(const SweepOptions& o) { return run_campaign(read_campaign_file(o.
 int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
   // Every input problem is found before anything is written.
   const Campaign campaign = expand_campaign(spec);
-  const std::string root = !o.slurm_dir.empty() ? o.slurm_dir
-                           : !o.out.empty()     ? o.out
-                                                : (fs::path("results") / fs::path(o.campaign_file).stem()).string();
+  const std::string root = campaign_root(o);
   const CampaignLayout layout{root};
-  if (fs::exists(layout.manifest_file())) {
-    const json previous = io::read_json_file(layout.manifest_file());
-    if (previous.value("campaign", "") != campaign.spec.name)
-      throw io::ConfigError(root, "", "holds campaign '" + previous.value("campaign", "") + "', not '" +
-                                          campaign.spec.name + "': use another --out");
-  }
+  refuse_another_campaign(layout, campaign);
   const int cores = usable_cores();
   const int jobs = std::max(1, o.jobs);
   const int threads = o.threads > 0 ? o.threads : std::max(1, cores / jobs);
@@ -110,15 +145,7 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
     to_run.push_back(initial_status(statuses.back(), o.retry_failed) == "pending");
   }
 
-  if (o.report_only) {
-    if (!fs::exists(root)) throw io::ConfigError(root, "", "holds no campaign to report on");
-    const json results = write_campaign_report(campaign, layout);
-    std::size_t finished = 0;
-    for (const auto& c : results["cases"]) finished += c["status"] == "finished" ? 1 : 0;
-    std::cout << "campaign report of " << finished << " finished case" << (finished == 1 ? "" : "s") << " of "
-              << campaign.cases.size() << ": " << root << "/report.md, " << root << "/campaign.json\n";
-    return 0;
-  }
+  if (o.report_only) return report_only(campaign, layout);
 
   const Throughput throughput = throughput_for(o, campaign, layout, threads);
   const CostEstimate cost = estimate_cost(campaign, to_run, throughput, o.slurm_dir.empty() ? jobs : 1 << 20);
@@ -148,19 +175,7 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
   for (std::size_t k = 0; k < campaign.cases.size(); ++k)
     manifest["cases"][k]["status"] = initial_status(statuses[k], o.retry_failed);
 
-  if (!o.slurm_dir.empty()) {
-    manifest["status"] = "emitted for Slurm";
-    manifest["updated"] = utc_now();
-    write_json(layout.manifest_file(), manifest);
-    double longest = 0.0;
-    for (const double s : cost.case_seconds) longest = std::max(longest, std::isfinite(s) ? s : 0.0);
-    write_slurm_files(campaign, layout,
-                      {o.program, fs::absolute(o.campaign_file).lexically_normal().string(), threads, longest});
-    std::cout << "Slurm job array written to " << root << "/sweep.slurm; submit it with " << root
-              << "/submit.sh (the report follows with `sfrdem sweep " << o.campaign_file << " --out " << root
-              << " --report-only`)\n";
-    return 0;
-  }
+  if (!o.slurm_dir.empty()) return emit_slurm(campaign, layout, std::move(manifest), cost, o, threads);
 
   const int status = run_cases(campaign, layout, statuses, manifest, {o.program, jobs, threads, o.retry_failed});
   if (status != 130) {
