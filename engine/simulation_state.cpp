@@ -56,11 +56,16 @@ struct StateIn {
     in.read(reinterpret_cast<char*>(&v), sizeof(T));
     if (!in) throw std::runtime_error("checkpoint is truncated");
   }
-  template <class T>
-  void array(std::vector<T>& values) {
+  // An array's length, checked so that a corrupt count cannot ask for an absurd allocation.
+  std::uint64_t count() {
     std::uint64_t n = 0;
     value(n);
     if (n > (std::uint64_t{1} << 36)) throw std::runtime_error("checkpoint is corrupt (implausible array size)");
+    return n;
+  }
+  template <class T>
+  void array(std::vector<T>& values) {
+    const std::uint64_t n = count();
     values.resize(n);
     if (n) in.read(reinterpret_cast<char*>(values.data()), sizeof(T) * n);
     if (!in) throw std::runtime_error("checkpoint is truncated");
@@ -82,10 +87,7 @@ struct StateIn {
   }
   template <class T, class Each>
   void records(std::vector<T>& items, Each each) {
-    std::uint64_t n = 0;
-    value(n);
-    if (n > (std::uint64_t{1} << 36)) throw std::runtime_error("checkpoint is corrupt (implausible array size)");
-    items.resize(n);
+    items.resize(count());
     for (T& item : items) each(*this, item);
   }
   void monitor(HealthMonitor& m) {

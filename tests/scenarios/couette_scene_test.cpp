@@ -141,12 +141,7 @@ namespace {
 // A window of one pair of frames leaves the blocked jackknife nothing to leave out: the run still
 // ends with its half-width, and its error is reported as unknown (null), not as a failed run.
 TEST(CouetteShortWindow, AWindowTooShortForAnErrorStillEndsWithItsHalfWidth) {
-  nlohmann::json scene = tiny_couette();
-  scene["shear"]["duration"] = 1;
-  scene["measure"]["window_start"] = 0.5;
-  scene["measure"]["window_end"] = 1;
-  scene["measure"].erase("blocks");
-  scene["output"] = {{"checkpoint_every", 0}};
+  const nlohmann::json scene = with_one_frame_pair_window(tiny_couette(), 0.5);
   SceneOutcome out;
   ASSERT_NO_THROW(out = run_scene(scene, fresh_folder("couette-short-window")));
   const auto& comparison = out.manifest["results"]["comparison"];

@@ -23,13 +23,7 @@ TEST(RunCost, TheBoxAndTheChapterScenesWriteOneCostBlock) {
   EXPECT_EQ(cost["particle_steps"].get<double>(), 200 * particles);  // nothing inserted or removed
   EXPECT_EQ(cost["threads"], 1);
 
-  nlohmann::json silo = tiny_silo();
-  silo["drain"]["duration"] = 2.5;
-  silo["measure"]["window_start"] = 2;
-  silo["measure"]["window_end"] = 2.5;
-  silo["measure"].erase("blocks");
-  silo["output"] = {{"checkpoint_every", 0}};
-  const SceneOutcome drained = run_scene(silo, fresh_folder("cost-silo"));
+  const SceneOutcome drained = run_scene(with_one_frame_pair_window(tiny_silo(), 2), fresh_folder("cost-silo"));
   std::vector<std::string> box_keys, silo_keys;
   for (const auto& [key, value] : cost.items()) box_keys.push_back(key);
   for (const auto& [key, value] : drained.manifest["results"]["cost"].items()) silo_keys.push_back(key);

@@ -33,4 +33,15 @@ inline nlohmann::json tiny_couette() {
   })");
 }
 
+// `scene` (tiny_silo or tiny_couette) cut to a window of one pair of frames at its end, from `start`
+// to `start` + 0.5 tau, with no checkpoints: too short for the blocked jackknife to give an error.
+inline nlohmann::json with_one_frame_pair_window(nlohmann::json scene, double start) {
+  scene[scene["scenario"] == "silo" ? "drain" : "shear"]["duration"] = start + 0.5;
+  scene["measure"]["window_start"] = start;
+  scene["measure"]["window_end"] = start + 0.5;
+  scene["measure"].erase("blocks");
+  scene["output"] = {{"checkpoint_every", 0}};
+  return scene;
+}
+
 }  // namespace sfrdem::testing

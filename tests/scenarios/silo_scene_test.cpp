@@ -81,12 +81,7 @@ namespace {
 // A window of one pair of frames measures profiles but no error: the run ends with its results and
 // its report, its errors null, rather than failing on them.
 TEST(SiloShortWindow, AWindowTooShortForAnErrorStillEndsWithItsResults) {
-  nlohmann::json scene = tiny_silo();
-  scene["drain"]["duration"] = 2.5;
-  scene["measure"]["window_start"] = 2;
-  scene["measure"]["window_end"] = 2.5;
-  scene["measure"].erase("blocks");
-  scene["output"] = {{"checkpoint_every", 0}};
+  const nlohmann::json scene = with_one_frame_pair_window(tiny_silo(), 2);
   SceneOutcome out;
   ASSERT_NO_THROW(out = run_scene(scene, fresh_folder("silo-short-window")));
   EXPECT_TRUE(out.manifest["results"]["comparison"].contains("heights"));
