@@ -54,6 +54,7 @@ add_subdirectory(sfr)
 add_subdirectory(measure)
 add_subdirectory(io)
 add_subdirectory(scenarios)
+add_subdirectory(workflow)
 add_subdirectory(app)
 
 # `cmake --install build --prefix DIR`: the program, the libraries with their CMake package, the plot

@@ -10,7 +10,7 @@ add_custom_target(sfrdem_git_revision
                   BYPRODUCTS ${SFRDEM_REVISION_SOURCE} VERBATIM)
 add_executable(sfrdem ${APP_SOURCES} ${SFRDEM_REVISION_SOURCE})
 add_dependencies(sfrdem sfrdem_git_revision)
-target_link_libraries(sfrdem PRIVATE sfrdem_scenarios sfrdem_sfr CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(sfrdem PRIVATE sfrdem_workflow sfrdem_scenarios sfrdem_sfr CLI11::CLI11 nlohmann_json::nlohmann_json
                                      spdlog::spdlog sfrdem_options)
 target_compile_definitions(sfrdem PRIVATE SFRDEM_VERSION="${PROJECT_VERSION}")
 set_target_properties(sfrdem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

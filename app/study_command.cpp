@@ -4,8 +4,8 @@
 #include "io/atomic_file.hpp"
 #include "io/results_folder.hpp"
 #include "scenarios/comparison/run_report.hpp"
-#include "scenarios/studies/speed_accuracy.hpp"
-#include "scenarios/studies/stability_map.hpp"
+#include "workflow/studies/speed_accuracy.hpp"
+#include "workflow/studies/stability_map.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -26,19 +26,19 @@ struct StabilityArguments {
 
 void run_stability(const StabilityArguments& a) {
   const auto lock = io::prepare_locked_results_folder(a.out, a.force);
-  scenarios::StabilitySettings settings;
+  workflow::StabilitySettings settings;
   settings.threads = a.threads;
   spdlog::info("stability map: {} step sizes x 3 tests x 4 methods", settings.dt_over_tc.size());
-  const auto points = scenarios::stability_map(settings);
+  const auto points = workflow::stability_map(settings);
   nlohmann::json all = nlohmann::json::array();
   std::string csv = "law,integrator,test,dt_over_tc,energy_error,max_overlap,failed\n";
   for (const auto& p : points) {
     csv += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{}\n", law_name(p.law), integrator_name(p.integrator),
-                       scenarios::stability_test_name(p.test), p.dt_over_tc, p.energy_error, p.max_overlap,
+                       workflow::stability_test_name(p.test), p.dt_over_tc, p.energy_error, p.max_overlap,
                        p.failed ? 1 : 0);
     all.push_back({{"law", law_name(p.law)},
                    {"integrator", integrator_name(p.integrator)},
-                   {"test", scenarios::stability_test_name(p.test)},
+                   {"test", workflow::stability_test_name(p.test)},
                    {"dt_over_tc", p.dt_over_tc},
                    {"energy_error", p.energy_error},
                    {"max_overlap", p.max_overlap},
@@ -46,7 +46,7 @@ void run_stability(const StabilityArguments& a) {
                    {"diagnosis", p.diagnosis}});
   }
   io::write_atomically((fs::path(a.out) / "stability.csv").string(), [&](std::ostream& o) { o << csv; });
-  const nlohmann::json rule = scenarios::dt_rule_from_map(points);
+  const nlohmann::json rule = workflow::dt_rule_from_map(points);
   io::write_atomically((fs::path(a.out) / "stability.json").string(), [&](std::ostream& o) {
     o << nlohmann::json{{"points", all}, {"dt_rule", rule}}.dump(2) << "\n";
   });
@@ -68,7 +68,7 @@ const CommandRegistration registration{"study", [](CLI::App& program) {
   stability->add_flag("--force", args->force, "overwrite a results folder that holds earlier results");
   stability->callback([args] { run_stability(*args); });
 
-  auto o = std::make_shared<scenarios::SpeedAccuracyOptions>();
+  auto o = std::make_shared<workflow::SpeedAccuracyOptions>();
   auto* speed = study->add_subcommand(
       "speed-accuracy",
       "run a scene's variants (time step, stiffness, law, integrator, wedge, width, packing, skin...) and chart each "
@@ -88,7 +88,7 @@ const CommandRegistration registration{"study", [](CLI::App& program) {
       ->check(CLI::PositiveNumber);
   speed->callback([o] {
     o->program = this_program();
-    const int status = scenarios::run_speed_accuracy(*o);
+    const int status = workflow::run_speed_accuracy(*o);
     if (status != 0) std::exit(status);
   });
 }};

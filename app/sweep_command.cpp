@@ -1,7 +1,7 @@
 // sfrdem sweep FILE.json [--jobs N] [--threads T] [--out DIR] [--emit-slurm DIR] [--dry-run]
 //                        [--report-only] [--retry-failed] [--throughput X]
 #include "app/command.hpp"
-#include "scenarios/campaign/sweep.hpp"
+#include "workflow/campaign/sweep.hpp"
 
 #include <cstdlib>
 #include <memory>
@@ -10,7 +10,7 @@ namespace sfrdem::app {
 namespace {
 
 const CommandRegistration registration{"sweep", [](CLI::App& program) {
-  auto o = std::make_shared<scenarios::campaign::SweepOptions>();
+  auto o = std::make_shared<workflow::campaign::SweepOptions>();
   auto* sweep = program.add_subcommand(
       "sweep", "run a campaign: one case per parameter value, N at a time, resumable, then one report for the study");
   sweep->add_option("file", o->campaign_file, "campaign JSON file")->required()->check(CLI::ExistingFile);
@@ -30,7 +30,7 @@ const CommandRegistration registration{"sweep", [](CLI::App& program) {
       ->check(CLI::PositiveNumber);
   sweep->callback([o] {
     o->program = this_program();
-    const int status = scenarios::campaign::run_sweep(*o);
+    const int status = workflow::campaign::run_sweep(*o);
     if (status != 0) std::exit(status);
   });
 }};

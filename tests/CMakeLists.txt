@@ -10,6 +10,7 @@ function(sfrdem_test_folder folder)
   set(target sfrdem_${folder}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main sfrdem_options)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)  # helpers shared by folders
   target_compile_definitions(${target} PRIVATE SFRDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                SFRDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                SFRDEM_BINARY="$<TARGET_FILE:sfrdem>")
@@ -24,6 +25,7 @@ sfrdem_test_folder(sfr sfrdem_sfr)
 sfrdem_test_folder(measure sfrdem_measure)
 sfrdem_test_folder(io sfrdem_io sfrdem_engine ZLIB::ZLIB)
 sfrdem_test_folder(scenarios sfrdem_scenarios)
+sfrdem_test_folder(workflow sfrdem_workflow sfrdem_scenarios)
 sfrdem_test_folder(crosscheck sfrdem_io sfrdem_engine)
 sfrdem_test_folder(docs)
 

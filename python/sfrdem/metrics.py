@@ -1,7 +1,7 @@
 """The headline numbers of one case, as `sfrdem sweep` puts them in campaign.json's `metrics`.
 
 campaign.json is written only when every case has ended; these are the same numbers taken from a
-finished case's own manifest at any time, chosen exactly as scenarios/campaign/campaign_results.cpp
+finished case's own manifest at any time, chosen exactly as workflow/campaign/campaign_results.cpp
 chooses them (a number that is missing or was not measured is None):
 
 * silo: `width2_slope`, `width2_intercept` (`dem`, `dem_uncertainty`, `sfr`, `theory`), `heights[]`,

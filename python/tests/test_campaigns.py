@@ -31,7 +31,7 @@ SILO_RESULTS = {
     },
 }
 
-# What scenarios/campaign/campaign_results.cpp puts in campaign.json for that case.
+# What workflow/campaign/campaign_results.cpp puts in campaign.json for that case.
 SILO_METRICS = {
     "width2_slope": {"dem": 1.0, "dem_uncertainty": 0.25, "sfr": 1.25, "theory": 1.3},
     "width2_intercept": {"dem": -0.5, "dem_uncertainty": 0.125, "sfr": 0.0, "theory": 0.1},

@@ -32,7 +32,7 @@ SILO_SCENE = {
     "output": {"dump_every": 1, "compress": True},
 }
 
-# tests/scenarios/campaign_support.hpp quick_silo(): 150 particles, a case in about a second.
+# tests/support/program_support.hpp quick_silo(): 150 particles, a case in about a second.
 QUICK_SILO = {
     "scenario": "silo", "time": {"dt": 2e-4},
     "geometry": {"half_width": 5, "depth": 3, "orifice_half_width": 1.5},
@@ -44,7 +44,7 @@ QUICK_SILO = {
     "output": {"checkpoint_every": 1, "thermo_every": 0.5},
 }
 
-# tests/scenarios/scene_fixtures.hpp tiny_couette(), sheared 1 tau: about 600 particles, 3 s a case.
+# tests/support/scene_fixtures.hpp tiny_couette(), sheared 1 tau: about 600 particles, 3 s a case.
 TINY_COUETTE = {
     "scenario": "couette", "time": {"dt": 2e-4},
     "geometry": {"container_radius": 17, "inner_radius": 10, "outer_radius": 15, "band_thickness": 2,

@@ -1,6 +1,6 @@
 // The binary names the commit its code came from: the revision is written at build time, so a commit
 // made after configuring is not hidden behind the revision cmake saw then.
-#include "campaign_support.hpp"
+#include "program_support.hpp"
 
 #include <gtest/gtest.h>
 

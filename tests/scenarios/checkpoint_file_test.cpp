@@ -1,7 +1,7 @@
 // Checkpoints that lie: a real run's checkpoint, damaged, cut short, from another scene, or resumed
 // with other inputs, is refused by `sfrdem run --resume` with exit 2 and a message naming the file (or
 // the keys that differ), and the folder is left as it was: the manifest is not rewritten.
-#include "campaign_support.hpp"
+#include "program_support.hpp"
 
 #include "io/framed_file.hpp"
 #include "measure/profile_serialization.hpp"

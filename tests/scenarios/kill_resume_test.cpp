@@ -4,8 +4,8 @@
 // again. After every kill the folder holds only whole files (a manifest that parses, a checkpoint
 // that passes its checksum; a killed writer's NAME.tmp.PID is the only partial file, and a resume
 // removes it), and the results at the end equal those of a run never interrupted, byte for byte.
-// (The plots are left out, as in every campaign test: campaign_support.hpp.)
-#include "campaign_support.hpp"
+// (The plots are left out, as in every campaign test: program_support.hpp.)
+#include "program_support.hpp"
 
 #include "scenarios/run/scene_run.hpp"
 

@@ -1,7 +1,7 @@
 // A packing written by one run and read by another (a campaign's shared packing): a damaged one is
 // found by the size and CRC-32 its packing.json records, and refused before the reading run writes
 // anything; an undamaged one is read.
-#include "campaign_support.hpp"
+#include "program_support.hpp"
 
 #include <gtest/gtest.h>
 

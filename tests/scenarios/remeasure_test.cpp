@@ -2,7 +2,7 @@
 // measured in situ, another window gives another measurement, and nothing but measure.* and sfr.*
 // keys may change; bad requests (a run without snapshots, a folder a live run holds) are refused
 // with exit 2 and nothing written.
-#include "campaign_support.hpp"
+#include "program_support.hpp"
 #include "scene_fixtures.hpp"
 #include "scene_runner.hpp"
 

@@ -3,7 +3,7 @@
 // stops the run with an error naming the file and the cause, and keeps the last good checkpoint
 // whole, so the run continues from it once there is room. A results folder that cannot be made is
 // refused before anything runs.
-#include "campaign_support.hpp"
+#include "program_support.hpp"
 
 #include "scenarios/run/scene_run.hpp"
 
@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Runs the program with files limited to `max_bytes` each, its output in `log`; its exit status.
-// (campaign_support.hpp's start_program cannot set a resource limit on the child.)
+// (program_support.hpp's start_program cannot set a resource limit on the child.)
 int run_with_file_limit(const std::vector<std::string>& args, rlim_t max_bytes, const std::string& log) {
   std::vector<std::string> words{SFRDEM_BINARY};
   words.insert(words.end(), args.begin(), args.end());

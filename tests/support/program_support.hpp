@@ -1,0 +1,115 @@
+#pragma once
+// Helpers of the tests that run the sfrdem program (SFRDEM_BINARY) in the foreground or start it in
+// the background to signal it: a silo small enough that a case runs in about a second, and files
+// written into a fresh folder.
+#include "scene_runner.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fcntl.h>
+#include <filesystem>
+#include <functional>
+#include <spawn.h>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace sfrdem::testing {
+
+// 150 particles between walls at +-5 d: packing, drain and measurement in well under a second.
+inline nlohmann::json quick_silo() {
+  return nlohmann::json::parse(R"({
+    "scenario": "silo",
+    "time": {"dt": 2e-4},
+    "geometry": {"half_width": 5, "depth": 3, "orifice_half_width": 1.5},
+    "particles": {"count": 150},
+    "packing": {"method": "generate", "generate": {"fraction": 0.34}, "settle_ke": 1e-4},
+    "drain": {"duration": 3},
+    "measure": {"window_start": 1, "window_end": 3, "blocks": 2, "snapshot_every": 0.5,
+                "heights": [1.5, 3], "width_heights": [1, 2, 3], "write_snapshots": false},
+    "output": {"checkpoint_every": 1, "thermo_every": 0.5}
+  })");
+}
+
+inline std::string write_json_file(const std::string& dir, const std::string& name, const nlohmann::json& content) {
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << content.dump(2) << "\n";
+  return path;
+}
+
+// Starts `program args...` with its output in `log`, and this process's environment with `extra`
+// ("NAME=value") added. The plots need python3 and take a second per run, so the campaign tests leave
+// them out (SFRDEM_SCRIPTS pointing nowhere) and check the tables; only the child sees that.
+inline pid_t start_program(const std::string& program, const std::vector<std::string>& args, const std::string& log,
+                           const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> environment{"SFRDEM_SCRIPTS=/nonexistent-sfrdem-scripts"};
+  environment.insert(environment.end(), extra.begin(), extra.end());
+  std::vector<char*> envp;
+  for (auto& e : environment) envp.push_back(e.data());
+  for (char** e = environ; *e; ++e)
+    if (std::string(*e).rfind("SFRDEM_SCRIPTS=", 0) != 0) envp.push_back(*e);
+  envp.push_back(nullptr);
+  std::vector<std::string> words{program};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&files, 1, 2);
+  pid_t pid = 0;
+  const int error = posix_spawn(&pid, program.c_str(), &files, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&files);
+  EXPECT_EQ(error, 0) << "cannot start " << program;
+  return pid;
+}
+
+inline pid_t start_sfrdem(const std::vector<std::string>& args, const std::string& log) {
+  return start_program(SFRDEM_BINARY, args, log);
+}
+
+inline int wait_for_exit(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+struct ProgramResult {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+inline ProgramResult run_program(const std::string& program, const std::vector<std::string>& args,
+                                 const std::vector<std::string>& extra_environment = {}) {
+  const std::string log =
+      (std::filesystem::temp_directory_path() / ("sfrdem-campaign-test-" + std::to_string(::getpid()) + ".log")).string();
+  const int code = wait_for_exit(start_program(program, args, log, extra_environment));
+  ProgramResult r{code, read_text(log)};
+  std::filesystem::remove(log);
+  return r;
+}
+
+inline ProgramResult run_sfrdem(const std::vector<std::string>& args) { return run_program(SFRDEM_BINARY, args); }
+
+inline bool wait_until(const std::function<bool()>& condition, double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < until) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return condition();
+}
+
+inline nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(read_text(path)); }
+
+}  // namespace sfrdem::testing
