@@ -39,7 +39,8 @@ void measure(const MeasureArguments& a) {
   options.input_file = a.scene;
   io::Manifest manifest(out, options.build, a.scene, scene.config.json());
   manifest.data()["frames"] = a.frames;
-  run_recording_outcome(manifest, out, fmt::format("{}: measuring the frames in {} -> {}", scene.type->name, a.frames, out),
+  run_recording_outcome(manifest, scene.type->reporting, out,
+                        fmt::format("{}: measuring the frames in {} -> {}", scene.type->name, a.frames, out),
                         [&] { scene.scenario->measure_frames(a.frames, a.start, options, manifest); });
 }
 

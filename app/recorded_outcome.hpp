@@ -1,10 +1,12 @@
 #pragma once
 // The life of a command that writes a results folder: it says what it starts (on the terminal and in
 // the folder's run.log), its manifest and run.log say how the work ended ("finished", "interrupted:
-// ...; continue with --resume DIR" or "failed: ..."), and the folder is named on standard output.
+// ...; continue with --resume DIR" or "failed: ..."), and the folder is named on standard output. A
+// finished run's manifest also holds its metrics (scenarios/scene_reporting.hpp's run_metrics).
 #include "io/results_folder.hpp"
 #include "io/run_log.hpp"
 #include "scenarios/run/interrupt.hpp"
+#include "scenarios/scene_reporting.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -15,8 +17,8 @@
 
 namespace sfrdem::app {
 
-inline void run_recording_outcome(io::Manifest& manifest, const std::string& out, const std::string& starting,
-                                  const std::function<void()>& work) {
+inline void run_recording_outcome(io::Manifest& manifest, const scenarios::SceneReporting& reporting, const std::string& out,
+                                  const std::string& starting, const std::function<void()>& work) {
   std::optional<io::RunLog> log;
   // The terminal hears of an interruption or a failure from main(), on stderr; run.log here.
   const auto end = [&](spdlog::level::level_enum level, const std::string& status) {
@@ -35,6 +37,7 @@ inline void run_recording_outcome(io::Manifest& manifest, const std::string& out
     end(spdlog::level::err, std::string("failed: ") + e.what());
     throw;
   }
+  manifest.data()["metrics"] = scenarios::run_metrics(reporting, manifest.data());
   end(spdlog::level::info, "finished");
   std::cout << "results in " << out << "\n";
 }

@@ -63,7 +63,8 @@ void remeasure(const RemeasureArguments& a) {
   options.input_file = manifest_file;
   io::Manifest manifest(out, options.build, manifest_file, scene.config.json());
   manifest.data()["remeasure_settings"] = a.settings;
-  run_recording_outcome(manifest, out, fmt::format("{}: measuring {} again -> {}", scene.type->name, a.run, out),
+  run_recording_outcome(manifest, scene.type->reporting, out,
+                        fmt::format("{}: measuring {} again -> {}", scene.type->name, a.run, out),
                         [&] { scene.scenario->remeasure(a.run, run_manifest, options, manifest); });
 }
 

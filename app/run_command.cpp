@@ -76,7 +76,7 @@ void run_scene(const RunArguments& a) {
   const std::string starting =
       fmt::format("{} '{}' -> {}{} on {} thread{}", scene.type->name, a.file, out, resume ? " (resuming)" : "",
                   a.threads, a.threads == 1 ? "" : "s");
-  run_recording_outcome(manifest, out, starting, [&] { scene.scenario->run(options, manifest); });
+  run_recording_outcome(manifest, scene.type->reporting, out, starting, [&] { scene.scenario->run(options, manifest); });
 }
 
 const CommandRegistration registration{"run", [](CLI::App& program) {

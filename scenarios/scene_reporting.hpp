@@ -73,6 +73,12 @@ struct SceneReporting {
   std::vector<std::string> campaign_figures;
 };
 
+// The metrics of a finished run from its manifest: what its scene reports (`reporting.metrics`; the
+// results as they are for a scene that says nothing), with the packing and the cost. Every finished
+// run keeps them in its manifest ("metrics"), and campaign.json holds them per case, so that no
+// reader outside the scene (a campaign table, the Python package) works them out again.
+nlohmann::json run_metrics(const SceneReporting& reporting, const nlohmann::json& manifest);
+
 // The value at a JSON pointer, or null where it is missing (a non-finite number is stored as null).
 nlohmann::json value_at(const nlohmann::json& root, const std::string& pointer);
 

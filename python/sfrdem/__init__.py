@@ -8,6 +8,7 @@ MalformedFileError (a ValueError), both naming the file.
 
     run = sfrdem.Run("results/silo")                   # a folder of `sfrdem run`
     print(run.status, run.results["simulated_tau"])     # manifest.json
+    print(run.metrics["cost"]["particle_steps"])        # its headline numbers, as campaign.json's
     thermo = run.thermo                                 # {column: float64 array}
     print(thermo["time"][-1], thermo["particles"][-1])
     for frame in run.snapshots():                       # snapshots/*.bin, in step order
@@ -22,7 +23,6 @@ from .csv_tables import read_csv
 from .dumps import DumpFrame, read_dump
 from .errors import MalformedFileError, MissingFileError
 from .json_files import read_json
-from .metrics import case_metrics
 from .results import Run
 from .snapshots import GROUP_NAMES, Snapshot, read_snapshot
 
@@ -35,7 +35,6 @@ __all__ = [
     "MissingFileError",
     "Run",
     "Snapshot",
-    "case_metrics",
     "read_csv",
     "read_dump",
     "read_json",

@@ -16,7 +16,6 @@ from typing import Any
 
 from .errors import MissingFileError
 from .json_files import read_json, required
-from .metrics import case_metrics
 from .results import Run
 
 
@@ -30,7 +29,9 @@ class Case:
     sweep_status: str  # campaign_manifest.json's: pending, running, finished, failed: ..., blocked: ...
     folder: Path  # cases/<id>/, absolute
     packing_from: str | None  # the id of the case whose packing.dump it starts from
-    metrics: dict[str, Any] | None  # campaign.json's headline numbers, for a finished case only
+    # The headline numbers campaign.json gives a finished case: its manifest's `metrics` (Run.metrics),
+    # else, for a case a build older than that key finished, campaign.json's row; None otherwise.
+    metrics: dict[str, Any] | None
 
     @property
     def finished(self) -> bool:
@@ -98,12 +99,21 @@ class Campaign:
         manifest_path = folder / "manifest.json"
         manifest = read_json(manifest_path) if manifest_path.is_file() else None
         status = required(manifest, "status", manifest_path) if manifest is not None else "not started"
+        case_id = required(entry, "id", self._manifest_path)
         return Case(
-            id=required(entry, "id", self._manifest_path),
+            id=case_id,
             parameters=entry.get("parameters") or {},
             status=status,
             sweep_status=entry.get("status", "pending"),
             folder=folder,
             packing_from=entry.get("packing_from"),
-            metrics=case_metrics(self.scenario, manifest) if status == "finished" else None,
+            metrics=self._metrics(case_id, manifest) if status == "finished" else None,
         )
+
+    def _metrics(self, case_id: str, manifest: dict[str, Any]) -> dict[str, Any] | None:
+        if "metrics" in manifest:
+            return manifest["metrics"]
+        if not (self.folder / "campaign.json").is_file():
+            return None
+        rows = [row for row in self.results.get("cases", []) if row.get("id") == case_id]
+        return rows[0].get("metrics") if rows else None

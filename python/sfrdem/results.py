@@ -71,6 +71,16 @@ class Run:
         """The manifest's `results` (particles, simulated_tau, cost, ...), None until they are in."""
         return self.manifest.get("results")
 
+    @property
+    def metrics(self) -> dict[str, Any] | None:
+        """The run's headline numbers with their errors, as campaign.json gives them per case.
+
+        The scene works them out when the run finishes and keeps them in the manifest's `metrics`
+        (docs/results-folder.md); None for a run that has not finished, or that a build older than
+        the metrics key finished.
+        """
+        return self.manifest.get("metrics") if self.finished else None
+
     # The CSV tables, as {column: float64 array}
 
     def table(self, name: str) -> dict[str, np.ndarray]:

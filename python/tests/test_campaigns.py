@@ -1,10 +1,10 @@
-"""Campaign and case_metrics over a campaign folder laid out as docs/results-folder.md describes it."""
+"""Campaign and Run.metrics over a campaign folder laid out as docs/results-folder.md describes it."""
 
 import tempfile
 import unittest
 from pathlib import Path
 
-from sfrdem import Campaign, MissingFileError, Run, case_metrics
+from sfrdem import Campaign, MissingFileError, Run
 
 from .synthetic import write_json
 
@@ -31,7 +31,8 @@ SILO_RESULTS = {
     },
 }
 
-# What workflow/campaign/campaign_results.cpp puts in campaign.json for that case.
+# What the silo scene makes of those results (scenarios/scene_reporting.hpp run_metrics): the manifest's
+# `metrics`, and the case's row of campaign.json.
 SILO_METRICS = {
     "width2_slope": {"dem": 1.0, "dem_uncertainty": 0.25, "sfr": 1.25, "theory": 1.3},
     "width2_intercept": {"dem": -0.5, "dem_uncertainty": 0.125, "sfr": 0.0, "theory": 0.1},
@@ -61,7 +62,8 @@ class CampaignFolderTest(unittest.TestCase):
             "campaign": "t", "scenario": "silo", "varied": ["contact.mu"], "status": "running",
             "cases": [case_entry("mu-0.3", 0.3, "finished"), case_entry("mu-0.5", 0.5, "pending")]})
         write_json(self.folder / "cases" / "mu-0.3" / "manifest.json", {
-            "inputs": {"scenario": "silo", "contact": {"mu": 0.3}}, "status": "finished", "results": SILO_RESULTS})
+            "inputs": {"scenario": "silo", "contact": {"mu": 0.3}}, "status": "finished", "results": SILO_RESULTS,
+            "metrics": SILO_METRICS})
 
     def test_the_case_table_reads_each_case_from_its_own_folder(self):
         campaign = Campaign(self.folder)
@@ -82,6 +84,22 @@ class CampaignFolderTest(unittest.TestCase):
         waiting = Campaign(self.folder).case("mu-0.5")
         self.assertEqual(waiting.status, "interrupted: interrupted at t = 3 tau")
         self.assertIsNone(waiting.metrics)
+
+    def test_a_case_an_older_build_finished_takes_its_metrics_from_campaign_json(self):
+        # A manifest without `metrics` (written before sfrdem kept them there): the case's row of
+        # campaign.json once the sweep has written it, and nothing before.
+        manifest = self.folder / "cases" / "mu-0.3" / "manifest.json"
+        write_json(manifest, {"inputs": {"scenario": "silo"}, "status": "finished", "results": SILO_RESULTS})
+        self.assertIsNone(Campaign(self.folder).case("mu-0.3").metrics)
+        self.assertIsNone(Run(manifest.parent).metrics)
+        write_json(self.folder / "campaign.json", {"cases": [{"id": "mu-0.3", "metrics": SILO_METRICS}]})
+        self.assertEqual(Campaign(self.folder).case("mu-0.3").metrics, SILO_METRICS)
+
+    def test_a_run_has_metrics_once_it_has_finished(self):
+        self.assertEqual(Run(self.folder / "cases" / "mu-0.3").metrics, SILO_METRICS)
+        write_json(self.folder / "cases" / "mu-0.5" / "manifest.json",
+                   {"inputs": {"scenario": "silo"}, "status": "running", "metrics": SILO_METRICS})
+        self.assertIsNone(Run(self.folder / "cases" / "mu-0.5").metrics)
 
     def test_each_case_opens_as_a_run(self):
         campaign = Campaign(self.folder)
@@ -104,46 +122,6 @@ class CampaignFolderTest(unittest.TestCase):
             Campaign(self.folder / "cases")
         self.assertIn("campaign_manifest.json", str(caught.exception))
 
-
-class CouetteMetricsTest(unittest.TestCase):
-    def test_the_couette_headline_takes_the_cell_from_the_inputs(self):
-        comparison = {
-            "fitted_quantity": "linear", "fit_window": [45, 58], "half_width_dem": 1.5,
-            "half_width_dem_uncertainty": 0.1, "half_width_dem_uncertainty_plateau": True, "half_width_sfr": 1.4,
-            "log_shape_error": {"H1": 0.2},
-            "dem": {"near_wall_velocity": {"value": 0.8, "uncertainty": 0.01}, "flat_stretch": 0.5,
-                    "half_width": {"linear": {"half_width": 1.5, "uncertainty": 0.1},
-                                   "angular": {"half_width": 1.6, "uncertainty": 0.2}}},
-            "sfr": {"flat_stretch": {"H1": 0.4, "H2": 0.3},
-                    "half_width": {"linear": {"H1": 1.4, "H2": 1.3, "raw": 1.2}, "angular": {"H1": 1.7}}},
-        }
-        manifest = {
-            "inputs": {"geometry": {"inner_radius": 40, "outer_radius": 60, "wedge_angle": 30},
-                       "shear": {"angular_velocity": 0.01}, "contact": {"mu": 0.5}},
-            "results": {"comparison": comparison, "packing": PACKING, "cost": COST,
-                        "couette": {"mobile": 9000, "driven": 100, "frozen": 15, "transient": {"settled": True}}},
-        }
-        metrics = case_metrics("couette", manifest)
-        self.assertEqual(metrics["half_width"]["linear"],
-                         {"dem": 1.5, "dem_uncertainty": 0.1, "sfr_H1": 1.4, "sfr_H2": 1.3, "sfr_raw": 1.2})
-        self.assertEqual(metrics["half_width"]["angular"],
-                         {"dem": 1.6, "dem_uncertainty": 0.2, "sfr_H1": 1.7, "sfr_H2": None, "sfr_raw": None})
-        self.assertEqual(metrics["near_wall_velocity"], {"dem": 0.8, "dem_uncertainty": 0.01})
-        self.assertEqual(metrics["flat_stretch"], {"dem": 0.5, "H1": 0.4, "H2": 0.3})
-        self.assertEqual(metrics["cell"], {"inner_radius": 40, "outer_radius": 60, "angular_velocity": 0.01,
-                                           "mu": 0.5, "wedge_angle": 30, "mobile": 9000, "driven": 100,
-                                           "frozen": 15})
-        self.assertEqual(metrics["transient"], {"settled": True})
-        self.assertEqual(metrics["cost"], SILO_METRICS["cost"])
-
-    def test_a_scene_without_a_comparison_gives_its_results_and_cost(self):
-        # The box scene's results hold no measurement and no packing, and its cost block as every
-        # scene's: campaign.json keeps the results as they are, packing null, the cost read.
-        manifest = {"results": {"particles": 3072, "final_kinetic_energy": 0.25, "cost": dict(COST, steps=1000)}}
-        metrics = case_metrics("box", manifest)
-        self.assertEqual((metrics["particles"], metrics["final_kinetic_energy"]), (3072, 0.25))
-        self.assertIsNone(metrics["packing"])
-        self.assertEqual(metrics["cost"], {key: COST[key] for key in metrics["cost"]})
 
 if __name__ == "__main__":
     unittest.main()

@@ -189,8 +189,8 @@ class CampaignTest(ProgramTest):
             self.assertEqual(self.campaign.run(case.id).inputs["contact"]["mu"], case.parameters["contact.mu"])
 
     def test_the_case_metrics_are_those_of_campaign_json(self):
-        # campaign.json is written once every case has ended; the package gives the same numbers
-        # from the case manifests at any time.
+        # campaign.json is written once every case has ended; each case's manifest holds the same
+        # numbers from the moment it finished.
         written = {entry["id"]: entry for entry in self.campaign.results["cases"]}
         for case in self.campaign.cases:
             self.assertEqual(case.metrics, written[case.id]["metrics"])
@@ -201,8 +201,8 @@ class CampaignTest(ProgramTest):
 
 @NEEDS_BINARY
 class OtherScenesCampaignTest(ProgramTest):
-    """metrics.py repeats the scenes' C++ metrics (scenarios/*/..._reporting.cpp): for the Couette and
-    the box too, the package's metrics of each case must be campaign.json's."""
+    """For the Couette and the box too, the metrics each case's run kept in its manifest when it finished
+    must be those the sweep gathered into campaign.json."""
 
     @classmethod
     def setUpClass(cls):

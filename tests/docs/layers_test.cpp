@@ -83,7 +83,6 @@ const std::map<std::string, std::string> kMayNameAScene = {
     {"app/sfr_output.cpp", "the SFR's own geometries, as above"},
     {"scenarios/scenario.hpp", "a comment's example of a scene name"},
     {"workflow/campaign/throughput_calibration.cpp", "measures the engine's speed on a box scene of its own"},
-    {"python/sfrdem/metrics.py", "repeats the scenes' C++ metrics for runs outside campaigns (issue 17)"},
 };
 
 TEST(Layers, NoCodeOutsideASceneFolderNamesAScene) {

@@ -15,19 +15,6 @@ namespace sfrdem::workflow::campaign {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json case_metrics(const scenarios::ScenarioType& type, const json& manifest) {
-  const json results = manifest.value("results", json::object());
-  json m = type.reporting.metrics ? type.reporting.metrics(results, manifest.value("inputs", json::object())) : results;
-  m["packing"] = results.value("packing", json());
-  m["cost"] = {{"particle_steps", scenarios::value_at(results, "/cost/particle_steps")},
-               {"wall_seconds", scenarios::value_at(results, "/cost/wall_seconds")},
-               {"cpu_seconds", scenarios::value_at(results, "/cost/cpu_seconds")},
-               {"particle_steps_per_second", scenarios::value_at(results, "/cost/particle_steps_per_second")},
-               {"bytes_per_particle", scenarios::value_at(results, "/cost/bytes_per_particle")},
-               {"threads", scenarios::value_at(results, "/cost/threads")}};
-  return m;
-}
-
 std::string headline(const scenarios::ScenarioType& type, const json& m) {
   if (type.reporting.headline) return type.reporting.headline(m);
   return fmt::format("{:.3g} particle-steps in {}", io::number_at(m, "/cost/particle_steps"),
@@ -59,7 +46,7 @@ json collect_campaign_results(const Campaign& campaign, const CampaignLayout& la
     json m;
     if (fs::exists(manifest)) m = io::Manifest::read(layout.case_dir(c.id));
     entry["status"] = m.is_object() ? m.value("status", "unknown") : "not started";
-    entry["metrics"] = entry["status"] == "finished" ? case_metrics(*campaign.type, m) : json();
+    entry["metrics"] = entry["status"] == "finished" ? scenarios::run_metrics(campaign.type->reporting, m) : json();
     out["cases"].push_back(entry);
   }
   const scenarios::SceneReporting& reporting = campaign.type->reporting;

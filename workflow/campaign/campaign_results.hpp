@@ -9,11 +9,6 @@
 
 namespace sfrdem::workflow::campaign {
 
-// The metrics of a finished case, read from its manifest: what its scene reports
-// (scenarios/scene_reporting.hpp; the results as they are for a scene that says nothing), with the
-// packing and the cost.
-nlohmann::json case_metrics(const scenarios::ScenarioType& type, const nlohmann::json& case_manifest);
-
 // The scene's one-line headline of those metrics: "b = 2.31 +- 0.05 d (DEM, linear), SFR 2.40 d (H1)".
 std::string headline(const scenarios::ScenarioType& type, const nlohmann::json& metrics);
 

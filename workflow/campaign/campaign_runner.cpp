@@ -153,7 +153,7 @@ class Runner {
       ++finished_;
       std::string result;
       try {
-        result = headline(*campaign_.type, case_metrics(*campaign_.type, io::Manifest::read(layout_.case_dir(ended.id))));
+        result = headline(*campaign_.type, scenarios::run_metrics(campaign_.type->reporting, io::Manifest::read(layout_.case_dir(ended.id))));
       } catch (const std::exception& e) {
         result = std::string("(results unreadable: ") + e.what() + ")";
       }
