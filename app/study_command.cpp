@@ -50,7 +50,7 @@ void run_stability(const StabilityArguments& a) {
   io::write_atomically((fs::path(a.out) / "stability.json").string(), [&](std::ostream& o) {
     o << nlohmann::json{{"points", all}, {"dt_rule", rule}}.dump(2) << "\n";
   });
-  scenarios::run_plot_script("studies/plot_stability.py", "'" + a.out + "'");
+  scenarios::run_plot_script("studies/plot_stability.py", {}, a.out);
   for (const auto& r : rule)
     std::cout << r["law"].get<std::string>() << " / " << r["integrator"].get<std::string>() << ": accurate up to dt = "
               << r["accurate_up_to_dt_over_tc"] << " t_c, fails from " << r["fails_from_dt_over_tc"] << " t_c\n";

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace sfrdem::scenarios {
@@ -26,7 +27,30 @@ std::string scripts_dir() {
   return (fs::is_directory(installed) || !fs::is_directory(beside) ? installed : beside).string();
 }
 
-bool run_plot_script(const std::string& script, const std::string& arguments) {
+namespace {
+// `word` in single quotes for /bin/sh, its own quotes closed, escaped and reopened.
+std::string shell_quoted(const std::string& word) {
+  std::string out = "'";
+  for (const char c : word) {
+    if (c == '\'')
+      out.append("'\\''");
+    else
+      out.push_back(c);
+  }
+  out.push_back('\'');
+  return out;
+}
+
+std::string last_line(const std::string& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  return last;
+}
+}  // namespace
+
+bool run_plot_script(const std::string& script, const std::vector<std::string>& arguments, const std::string& folder) {
   const std::string path = (fs::path(scripts_dir()) / script).string();
   if (!fs::exists(path)) {
     spdlog::warn("plots skipped: {} not found", path);
@@ -34,12 +58,22 @@ bool run_plot_script(const std::string& script, const std::string& arguments) {
   }
   // Debian's interpreter, where apt puts matplotlib, even when another python3 comes first on PATH.
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string command = python + " '" + path + "' " + arguments + " > /dev/null 2>&1";
+  const std::string log = (fs::path(folder) / "plots.log").string();
+  std::vector<std::string> words{python, path};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  words.push_back(folder);
+  std::string command;
+  for (const auto& w : words) command.append(shell_quoted(w)).append(" ");
+  command.append("> ").append(shell_quoted(log)).append(" 2>&1");
   const int status = std::system(command.c_str());
   if (status != 0) {
-    spdlog::warn("plots skipped: {} failed (needs python3 and matplotlib: Debian python3-matplotlib)", script);
+    const std::string reason = last_line(log);
+    spdlog::warn("plots skipped: {} failed{} (it needs python3 and matplotlib: Debian python3-matplotlib); its output is in {}",
+                 script, reason.empty() ? "" : ": " + reason, log);
     return false;
   }
+  std::error_code ignored;
+  fs::remove(log, ignored);
   return true;
 }
 
@@ -64,7 +98,7 @@ std::string verdict(const std::string& what, double dem, double dem_error, doubl
 
 void write_run_report(const std::string& dir, const std::string& scene, const std::string& plot_script,
                       const nlohmann::json& comparison, const std::function<void(std::ostream& md, bool plotted)>& findings) {
-  const bool plotted = run_plot_script(plot_script, "run '" + dir + "'");
+  const bool plotted = run_plot_script(plot_script, {"run"}, dir);
   std::ostringstream md;
   md.precision(4);
   md << "# " << scene << " run: DEM against the Stochastic Flow Rule\n\n";

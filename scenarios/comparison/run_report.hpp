@@ -6,6 +6,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace sfrdem::scenarios {
 
@@ -16,9 +17,11 @@ void write_run_report(const std::string& dir, const std::string& scene, const st
                       const nlohmann::json& comparison, const std::function<void(std::ostream& md, bool plotted)>& findings);
 
 // Runs a plot script (python3 + matplotlib; `script` relative to scripts_dir(), as
-// "couette/plot_couette.py") with arguments; returns false, with a warning, when it cannot (no python3
-// or matplotlib): plots are a convenience, never a reason to fail a run.
-bool run_plot_script(const std::string& script, const std::string& arguments);
+// "couette/plot_couette.py") with `arguments` and then the `folder` it plots, each passed as it is
+// (no shell reads them). Returns false, with a warning, when it cannot: plots are a convenience,
+// never a reason to fail a run. A script that fails leaves what it printed in folder/plots.log, and
+// the warning gives its last line (most often the reason: "No module named 'matplotlib'").
+bool run_plot_script(const std::string& script, const std::vector<std::string>& arguments, const std::string& folder);
 // The folder of the plot scripts (the sources' scenarios/*/*.py).
 std::string scripts_dir();
 

@@ -97,7 +97,7 @@ json write_campaign_report(const Campaign& campaign, const CampaignLayout& layou
   for (const auto& png : reporting.campaign_figures) fs::remove(fs::path(layout.root) / png);
   // A scene without figures has nothing to plot, and nothing to say about it.
   const bool plotted =
-      reporting.plot_script.empty() || scenarios::run_plot_script(reporting.plot_script, "campaign '" + layout.root + "'");
+      reporting.plot_script.empty() || scenarios::run_plot_script(reporting.plot_script, {"campaign"}, layout.root);
 
   const auto s = studies(campaign);
   std::vector<scenarios::ReportedCase> cases;

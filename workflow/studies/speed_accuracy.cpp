@@ -159,7 +159,7 @@ int run_speed_accuracy(const SpeedAccuracyOptions& o) {
   io::write_atomically((root / "speed_accuracy.json").string(), [&](std::ostream& s) { s << out.dump(2) << "\n"; });
   io::write_atomically((root / "speed_accuracy.csv").string(),
                        [&](std::ostream& s) { s << assessment_csv(assessment, observables); });
-  const bool chart = scenarios::run_plot_script("studies/plot_speed_accuracy.py", "'" + sweep.out + "'");
+  const bool chart = scenarios::run_plot_script("studies/plot_speed_accuracy.py", {}, sweep.out);
   io::write_atomically((root / "speed_accuracy.md").string(),
                        [&](std::ostream& s) { s << report_markdown(spec, assessment, observables, chart); });
   for (const auto& v : assessment.variants) std::cout << summary_line(v, observables) << "\n";
