@@ -57,6 +57,41 @@ void FrameSequence::load(binary::Reader& in) {
   if (has_last) last_ = load_frame(in);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Any geometry
+
+DisplacementProfile::DisplacementProfile(TimeBlocks window, BinAxis axis, std::vector<Slice> slices,
+                                         DisplacementMapping mapping, std::string who)
+    : mapping_(mapping), who_(std::move(who)), bins_(window, axis, std::move(slices)) {
+  check_mapping(mapping_, who_);
+}
+
+void DisplacementProfile::add_pair(const PositionFrame& first, const PositionFrame& second) {
+  check_images(mapping_, first.images, who_);
+  const auto pair = sequence_.accept(bins_.window(), first, second);
+  if (!pair) return;
+  bins_.count_pair(pair->block);
+  for (const auto& [i, j] : pair->matched) {
+    const DisplacementSample s = displacement_sample(mapping_, first.images, first.x[i], second.x[j], pair->dt);
+    bins_.add(pair->block, s.slice_coordinate, s.bin_coordinate, s.value);
+  }
+}
+
+void DisplacementProfile::add_frame(PositionFrame frame) {
+  if (const PositionFrame* previous = sequence_.last()) add_pair(*previous, frame);
+  sequence_.set_last(std::move(frame));
+}
+
+void DisplacementProfile::save(std::ostream& out) const {
+  bins_.save(out);
+  sequence_.save(out);
+}
+
+void DisplacementProfile::load(binary::Reader& in) {
+  bins_.load(in);
+  sequence_.load(in);
+}
+
 namespace {
 
 constexpr std::uint32_t kStateVersion = 1;
@@ -105,34 +140,22 @@ std::vector<Slice> couette_slices(const CouetteProfileSettings& s) {
 
 SiloVelocityProfiles::SiloVelocityProfiles(SiloProfileSettings settings)
     : settings_(std::move(settings)),
-      bins_(settings_.window, BinAxis::covering(settings_.x_lo, settings_.x_hi, settings_.bin_width, "silo velocity profile"),
-            silo_slices(settings_)) {}
+      profile_(settings_.window, BinAxis::covering(settings_.x_lo, settings_.x_hi, settings_.bin_width, "silo velocity profile"),
+               silo_slices(settings_), SlabMapping{0, 2, 2, -1.0}, "silo velocity profile") {}
 
 void SiloVelocityProfiles::add_pair(const PositionFrame& first, const PositionFrame& second) {
-  const auto pair = sequence_.accept(settings_.window, first, second);
-  if (!pair) return;
-  bins_.count_pair(pair->block);
-  const PeriodicImages& images = first.images;
-  for (const auto& [i, j] : pair->matched) {
-    const Vec3& a = first.x[i];
-    const Vec3 b = images.nearest_image(a, second.x[j]);
-    const Vec3 midpoint = images.wrapped(0.5 * (a + b));
-    bins_.add(pair->block, midpoint.z(), midpoint.x(), -(b.z() - a.z()) / pair->dt);
-  }
+  profile_.add_pair(first, second);
 }
 
-void SiloVelocityProfiles::add_frame(PositionFrame frame) {
-  if (const PositionFrame* previous = sequence_.last()) add_pair(*previous, frame);
-  sequence_.set_last(std::move(frame));
-}
+void SiloVelocityProfiles::add_frame(PositionFrame frame) { profile_.add_frame(std::move(frame)); }
 
 sfr::Profile SiloVelocityProfiles::velocity_profile(std::size_t height) const {
-  return bins_.pooled_profile(static_cast<int>(height), "x", "v_down",
+  return bins().pooled_profile(static_cast<int>(height), "x", "v_down",
                               [](const BinTotals& t, std::uint64_t, double) { return mean_or_nan(t); });
 }
 
 sfr::Profile SiloVelocityProfiles::velocity_profile(std::size_t height, BlockRange over, BlockRange left_out) const {
-  return bins_.profile(static_cast<int>(height), over, left_out, "x", "v_down",
+  return bins().profile(static_cast<int>(height), over, left_out, "x", "v_down",
                        [](const BinTotals& t, std::uint64_t, double) { return mean_or_nan(t); });
 }
 
@@ -146,11 +169,11 @@ BlockedBins::BinValue silo_flux(const SiloProfileSettings& s) {
 }  // namespace
 
 sfr::Profile SiloVelocityProfiles::flux_profile(std::size_t height) const {
-  return bins_.pooled_profile(static_cast<int>(height), "x", "flux_down", silo_flux(settings_));
+  return bins().pooled_profile(static_cast<int>(height), "x", "flux_down", silo_flux(settings_));
 }
 
 sfr::Profile SiloVelocityProfiles::flux_profile(std::size_t height, BlockRange over, BlockRange left_out) const {
-  return bins_.profile(static_cast<int>(height), over, left_out, "x", "flux_down", silo_flux(settings_));
+  return bins().profile(static_cast<int>(height), over, left_out, "x", "flux_down", silo_flux(settings_));
 }
 
 namespace {
@@ -179,8 +202,7 @@ void SiloVelocityProfiles::save(std::ostream& out) const {
   binary::put_tag(out, kSiloTag);
   binary::put_u32(out, kStateVersion);
   put_settings(out, settings_);
-  bins_.save(out);
-  sequence_.save(out);
+  profile_.save(out);
   if (!out) throw std::runtime_error("could not write the silo velocity-profile state");
 }
 
@@ -189,8 +211,7 @@ void SiloVelocityProfiles::load(std::istream& stream) {
   in.expect_tag(kSiloTag);
   if (const auto v = in.u32(); v != kStateVersion) in.fail("has format version " + std::to_string(v));
   check_same_settings(in, get_silo_settings(in), settings_);
-  bins_.load(in);
-  sequence_.load(in);
+  profile_.load(in);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -198,9 +219,10 @@ void SiloVelocityProfiles::load(std::istream& stream) {
 
 CouetteVelocityProfiles::CouetteVelocityProfiles(CouetteProfileSettings settings)
     : settings_(std::move(settings)),
-      bins_(settings_.window,
-            BinAxis::covering(settings_.r_lo, settings_.r_hi, settings_.bin_width, "Couette velocity profile"),
-            couette_slices(settings_)) {
+      profile_(settings_.window,
+               BinAxis::covering(settings_.r_lo, settings_.r_hi, settings_.bin_width, "Couette velocity profile"),
+               couette_slices(settings_), RotationMapping{2, settings_.axis_x, settings_.axis_y},
+               "Couette velocity profile") {
   if (!(settings_.wall_angular_velocity != 0.0) || !std::isfinite(settings_.wall_angular_velocity))
     throw std::invalid_argument("Couette velocity profile: the wall angular velocity must be finite and nonzero");
   if (!(settings_.inner_radius > 0.0))
@@ -208,36 +230,10 @@ CouetteVelocityProfiles::CouetteVelocityProfiles(CouetteProfileSettings settings
 }
 
 void CouetteVelocityProfiles::add_pair(const PositionFrame& first, const PositionFrame& second) {
-  const PeriodicImages& images = first.images;
-  const double cx = settings_.axis_x, cy = settings_.axis_y;
-  if (images.has_wedge() && (images.wedge_centre.x() != cx || images.wedge_centre.y() != cy))
-    throw std::invalid_argument("Couette velocity profile: the wedge is centred on (" +
-                                std::to_string(images.wedge_centre.x()) + ", " +
-                                std::to_string(images.wedge_centre.y()) + "), not on the cell axis");
-  const auto pair = sequence_.accept(settings_.window, first, second);
-  if (!pair) return;
-  bins_.count_pair(pair->block);
-  const double dt = pair->dt;
-  for (const auto& [i, j] : pair->matched) {
-    const Vec3& a = first.x[i];
-    const Vec3& b = second.x[j];
-    const double ax = a.x() - cx, ay = a.y() - cy, bx = b.x() - cx, by = b.y() - cy;
-    // Crossing theta = +-pi, or a wedge face (where the engine remaps by the wedge angle), is undone.
-    const double dtheta = angular_displacement(std::atan2(by, bx) - std::atan2(ay, ax), images.wedge_angle).dtheta;
-    const double r_mid = 0.5 * (std::hypot(ax, ay) + std::hypot(bx, by));
-    // Only a periodic z axis changes z between images.
-    double bz = b.z();
-    if (images.periodic[2]) bz -= images.length(2) * std::round((bz - a.z()) / images.length(2));
-    double z_mid = 0.5 * (a.z() + bz);
-    if (images.periodic[2]) z_mid = images.wrapped(Vec3(0.0, 0.0, z_mid)).z();
-    bins_.add(pair->block, z_mid, r_mid, dtheta / dt);
-  }
+  profile_.add_pair(first, second);
 }
 
-void CouetteVelocityProfiles::add_frame(PositionFrame frame) {
-  if (const PositionFrame* previous = sequence_.last()) add_pair(*previous, frame);
-  sequence_.set_last(std::move(frame));
-}
+void CouetteVelocityProfiles::add_frame(PositionFrame frame) { profile_.add_frame(std::move(frame)); }
 
 namespace {
 BlockedBins::BinValue couette_angular(const CouetteProfileSettings& s) {
@@ -251,15 +247,15 @@ BlockedBins::BinValue couette_linear(const CouetteProfileSettings& s) {
 }  // namespace
 
 sfr::Profile CouetteVelocityProfiles::angular_profile(std::size_t slice) const {
-  return bins_.pooled_profile(static_cast<int>(slice), "r", "omega/omega_w", couette_angular(settings_));
+  return bins().pooled_profile(static_cast<int>(slice), "r", "omega/omega_w", couette_angular(settings_));
 }
 
 sfr::Profile CouetteVelocityProfiles::linear_profile(std::size_t slice) const {
-  return bins_.pooled_profile(static_cast<int>(slice), "r", "v_theta/v_w", couette_linear(settings_));
+  return bins().pooled_profile(static_cast<int>(slice), "r", "v_theta/v_w", couette_linear(settings_));
 }
 
 sfr::Profile CouetteVelocityProfiles::linear_profile(std::size_t slice, BlockRange over, BlockRange left_out) const {
-  return bins_.profile(static_cast<int>(slice), over, left_out, "r", "v_theta/v_w", couette_linear(settings_));
+  return bins().profile(static_cast<int>(slice), over, left_out, "r", "v_theta/v_w", couette_linear(settings_));
 }
 
 namespace {
@@ -301,8 +297,7 @@ void CouetteVelocityProfiles::save(std::ostream& out) const {
   binary::put_tag(out, kCouetteTag);
   binary::put_u32(out, kStateVersion);
   put_settings(out, settings_);
-  bins_.save(out);
-  sequence_.save(out);
+  profile_.save(out);
   if (!out) throw std::runtime_error("could not write the Couette velocity-profile state");
 }
 
@@ -311,8 +306,7 @@ void CouetteVelocityProfiles::load(std::istream& stream) {
   in.expect_tag(kCouetteTag);
   if (const auto v = in.u32(); v != kStateVersion) in.fail("has format version " + std::to_string(v));
   check_same_settings(in, get_couette_settings(in), settings_);
-  bins_.load(in);
-  sequence_.load(in);
+  profile_.load(in);
 }
 
 }  // namespace sfrdem

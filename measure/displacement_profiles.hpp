@@ -10,6 +10,10 @@
 // (one per pair by default); the errors of the pooled profile, and of anything read off it, are the
 // blocked jackknife over them (profiles re-pooled without a group of blocks: the *_without forms).
 // save()/load() carry the whole state, the last frame included, so a resumed run continues bit for bit.
+//
+// DisplacementProfile is the method over any geometry (measure/displacement_mapping.hpp); the silo's
+// and the Couette cell's profiles are two settings of it, with the profiles they report.
+#include "measure/displacement_mapping.hpp"
 #include "measure/profile_bins.hpp"
 #include "measure/profile_frame.hpp"
 
@@ -53,6 +57,33 @@ class FrameSequence {
 };
 
 // ---------------------------------------------------------------------------------------------
+// Any geometry: the samples of `mapping`, binned by `axis`, in every slice of `slices` that holds
+// them, blocked over `window`.
+class DisplacementProfile {
+ public:
+  // Throws std::invalid_argument, naming `who`, for a mapping or bins that cannot hold.
+  DisplacementProfile(TimeBlocks window, BinAxis axis, std::vector<Slice> slices, DisplacementMapping mapping,
+                      std::string who);
+
+  void add_pair(const PositionFrame& first, const PositionFrame& second);
+  void add_frame(PositionFrame frame);
+
+  const DisplacementMapping& mapping() const { return mapping_; }
+  const BlockedBins& bins() const { return bins_; }
+  const PairStatistics& statistics() const { return sequence_.statistics(); }
+
+  // The bins and the frame sequence; the owner writes what settings it was built with.
+  void save(std::ostream& out) const;
+  void load(binary::Reader& in);
+
+ private:
+  DisplacementMapping mapping_;
+  std::string who_;
+  BlockedBins bins_;
+  FrameSequence sequence_;
+};
+
+// ---------------------------------------------------------------------------------------------
 // Silo: the downward velocity -u_z in bins of x, in thin horizontal slices at given heights.
 struct SiloProfileSettings {
   TimeBlocks window{120.0, 200.0, 10};  // thesis: 120 tau <= t <= 200 tau
@@ -84,8 +115,8 @@ class SiloVelocityProfiles {
   sfr::Profile flux_profile(std::size_t height) const;
   sfr::Profile flux_profile(std::size_t height, BlockRange over, BlockRange left_out = {}) const;
 
-  const BlockedBins& bins() const { return bins_; }  // raw counts, sums and sums of squares
-  const PairStatistics& statistics() const { return sequence_.statistics(); }
+  const BlockedBins& bins() const { return profile_.bins(); }  // raw counts, sums and sums of squares
+  const PairStatistics& statistics() const { return profile_.statistics(); }
 
   void save(std::ostream& out) const;
   // Restores a state saved with the same settings (throws std::runtime_error otherwise).
@@ -93,8 +124,7 @@ class SiloVelocityProfiles {
 
  private:
   SiloProfileSettings settings_;
-  BlockedBins bins_;
-  FrameSequence sequence_;
+  DisplacementProfile profile_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -123,8 +153,8 @@ class CouetteVelocityProfiles {
 
   const CouetteProfileSettings& settings() const { return settings_; }
   // Slice 0 is the measurement slice; slices 1.. are the height-study slices in the order given.
-  std::size_t slice_count() const { return bins_.slices().size(); }
-  const Slice& slice(std::size_t k) const { return bins_.slices()[k]; }
+  std::size_t slice_count() const { return bins().slices().size(); }
+  const Slice& slice(std::size_t k) const { return bins().slices()[k]; }
   int blocks() const { return settings_.window.count; }
   // omega(r) / omega_wall ("omega/omega_w"), number-weighted per bin.
   sfr::Profile angular_profile(std::size_t slice = 0) const;
@@ -133,16 +163,15 @@ class CouetteVelocityProfiles {
   // Pooled over the blocks in `over` except those in `left_out`; no uncertainties.
   sfr::Profile linear_profile(std::size_t slice, BlockRange over, BlockRange left_out = {}) const;
 
-  const BlockedBins& bins() const { return bins_; }  // raw sums of omega samples (tau^-1)
-  const PairStatistics& statistics() const { return sequence_.statistics(); }
+  const BlockedBins& bins() const { return profile_.bins(); }  // raw sums of omega samples (tau^-1)
+  const PairStatistics& statistics() const { return profile_.statistics(); }
 
   void save(std::ostream& out) const;
   void load(std::istream& in);
 
  private:
   CouetteProfileSettings settings_;
-  BlockedBins bins_;
-  FrameSequence sequence_;
+  DisplacementProfile profile_;
 };
 
 }  // namespace sfrdem
