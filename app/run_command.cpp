@@ -70,6 +70,8 @@ void run_scene(const RunArguments& a) {
     resumed.push_back(manifest.data()["started"]);
     manifest.data()["resumed"] = resumed;
     manifest.data()["started"] = previous.value("started", "");
+    // How far the checkpoint it resumes from had come, until its next checkpoint says more.
+    if (previous.contains("progress")) manifest.data()["progress"] = previous["progress"];
   }
   manifest.data()["threads"] = a.threads;
   manifest.write();

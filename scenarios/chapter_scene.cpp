@@ -167,6 +167,10 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
   SceneRun run(sim, output_dir_, config_.json(), config_.number("output.checkpoint_every"),
                [this](std::ostream& out) { save_state(out); },
                options.stop_at);
+  run.after_each_checkpoint([&] {
+    manifest.data()["progress"] = run_progress(sim);
+    manifest.write();
+  });
   if (options.resume) {
     SceneRun::restore(output_dir_, sim, [this](std::istream& in) { load_state(in); }, config_.json());
     spdlog::info("{}: resumed at t = {:.3f} tau (phase {})", name_, sim.time(), phase_);

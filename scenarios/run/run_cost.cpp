@@ -26,4 +26,8 @@ nlohmann::json run_cost(const Simulation& simulation, int threads) {
           {"thread_runtime", thread_runtime_name(simulation.settings().runtime)}};
 }
 
+nlohmann::json run_progress(const Simulation& simulation) {
+  return {{"simulated_tau", simulation.time()}, {"particle_steps", simulation.statistics().particle_steps}};
+}
+
 }  // namespace sfrdem::scenarios

@@ -54,6 +54,7 @@ void SceneRun::checkpoint() {
   save_scene_(payload);
   if (!payload) throw std::runtime_error(checkpoint_path() + ": could not assemble the checkpoint");
   io::write_framed(checkpoint_path(), kCheckpoint, std::move(payload).str());
+  if (after_checkpoint_) after_checkpoint_();
 }
 
 namespace {

@@ -32,6 +32,9 @@ class SceneRun {
   void advance(const std::string& phase, double t_end, const std::function<void()>& each_step,
                const std::function<bool()>& finished = {}, const std::function<std::uint64_t()>& quiet_steps = {});
   void checkpoint();
+  // Called after each checkpoint is written: the scene records there how far its run has come
+  // (run_progress), so that a campaign's plan prices a case it resumes at what is left.
+  void after_each_checkpoint(std::function<void()> record) { after_checkpoint_ = std::move(record); }
 
   // For `quiet_steps`: the number q >= 1 of steps such that something due at time t_due (which acts
   // once the clock reaches t_due - dt/2, as every scene's schedule does) does not act before the q-th
@@ -57,6 +60,7 @@ class SceneRun {
   SaveState save_scene_;
   double next_checkpoint_;
   double stop_at_;
+  std::function<void()> after_checkpoint_;
 };
 
 }  // namespace sfrdem::scenarios

@@ -42,6 +42,15 @@ TEST(CampaignCost, CasesReusingAPackingWaitForItsMaker) {
   EXPECT_EQ(rest.cases_to_run, 2);
   EXPECT_NEAR(rest.seconds, (c.cases[1].particle_steps + c.cases[3].particle_steps) / 1e6, 1e-6);
   EXPECT_EQ(rest.case_seconds[0], 0.0);
+  // A case resumed a quarter of the way costs three quarters; one further on than its estimate
+  // (an estimate is not a measurement) costs nothing more, and still counts as a case to run.
+  const double quarter = 0.25 * c.cases[1].particle_steps;
+  const auto resumed = estimate_cost(c, {false, true, false, true}, rate, 1, {0.0, quarter, 0.0, 2.0 * c.cases[3].particle_steps});
+  EXPECT_EQ(resumed.cases_to_run, 2);
+  EXPECT_DOUBLE_EQ(resumed.case_particle_steps[1], c.cases[1].particle_steps - quarter);
+  EXPECT_EQ(resumed.case_particle_steps[3], 0.0);
+  EXPECT_DOUBLE_EQ(resumed.particle_steps, c.cases[1].particle_steps - quarter);
+  EXPECT_NEAR(resumed.seconds, (c.cases[1].particle_steps - quarter) / 1e6, 1e-6);
 }
 
 TEST(CampaignCost, CalibrationMeasuresAPositiveThroughputWithTheCampaignsLaw) {

@@ -6,8 +6,10 @@
 // whose checkpoint was damaged starts again.
 #include "program_support.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -49,6 +51,19 @@ TEST(CampaignEndToEnd, RunsIsInterruptedResumesAndAggregates) {
   EXPECT_EQ(stopped["cases"][1]["packing_from"], "short");
   EXPECT_EQ(stopped["shared_packings"][0]["made_by"], "short");
   EXPECT_FALSE(fs::exists(out + "/campaign.json"));  // the report waits for every case
+
+  // The manifest says how far the checkpoint had come, and the plan prices the case at what is left.
+  const double done = interrupted["progress"]["particle_steps"].get<double>();
+  EXPECT_GT(done, 0.0);
+  EXPECT_GT(interrupted["progress"]["simulated_tau"].get<double>(), 0.0);
+  const double estimate = stopped["cases"][1]["estimated_particle_steps"].get<double>();
+  std::vector<std::string> dry_run = sweep;
+  dry_run.push_back("--dry-run");
+  const auto plan = run_sfrdem(dry_run);
+  EXPECT_EQ(plan.exit_code, 0) << plan.output;
+  EXPECT_NE(plan.output.find("to resume ("), std::string::npos) << plan.output;
+  EXPECT_NE(plan.output.find(fmt::format("  {:.3g}  ", std::max(estimate - done, 0.0))), std::string::npos)
+      << "left: " << estimate << " - " << done << " in\n" << plan.output;
 
   const std::string short_before = read_text(out + "/cases/short/manifest.json");
   const auto short_time = fs::last_write_time(out + "/cases/short/manifest.json");

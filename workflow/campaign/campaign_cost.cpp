@@ -12,18 +12,22 @@
 namespace sfrdem::workflow::campaign {
 
 CostEstimate estimate_cost(const Campaign& campaign, const std::vector<bool>& to_run, const Throughput& throughput,
-                           int jobs) {
+                           int jobs, const std::vector<double>& done_steps) {
   CostEstimate e;
   const std::size_t n = campaign.cases.size();
   std::map<std::string, std::size_t> index;
   for (std::size_t k = 0; k < n; ++k) index[campaign.cases[k].id] = k;
+  e.case_particle_steps.assign(n, 0.0);
   e.case_seconds.assign(n, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
     if (!to_run[k]) continue;
     ++e.cases_to_run;
-    e.particle_steps += campaign.cases[k].particle_steps;
-    e.case_seconds[k] = throughput.particle_steps_per_second > 0 ? campaign.cases[k].particle_steps / throughput.particle_steps_per_second
-                                                                 : NAN;
+    // The estimate is the scene's, not a measurement: a case further on than it says has a little left.
+    const double done = k < done_steps.size() ? done_steps[k] : 0.0;
+    const double left = std::max(campaign.cases[k].particle_steps - done, 0.0);
+    e.case_particle_steps[k] = left;
+    e.particle_steps += left;
+    e.case_seconds[k] = throughput.particle_steps_per_second > 0 ? left / throughput.particle_steps_per_second : NAN;
   }
   // List scheduling in the campaign's order, as the sweep runs them: a free slot takes the first case
   // whose packing is ready.
@@ -59,7 +63,9 @@ std::string describe_plan(const Campaign& campaign, const std::vector<std::strin
   std::string out = fmt::format("campaign '{}' ({} scene): {} case{}{}\n", campaign.spec.name, campaign.type->name,
                                 campaign.cases.size(), campaign.cases.size() == 1 ? "" : "s",
                                 campaign.spec.description.empty() ? "" : ": " + campaign.spec.description);
-  out += fmt::format("  {:<{}}  {:<12}  {:>14}  {:>10}  {}\n", "case", width, "state", "particle-steps", "time",
+  std::size_t state_width = 12;
+  for (const auto& s : states) state_width = std::max(state_width, s.size());
+  out += fmt::format("  {:<{}}  {:<{}}  {:>14}  {:>10}  {}\n", "case", width, "state", state_width, "left to run", "time",
                      "packing; parameters");
   for (std::size_t k = 0; k < campaign.cases.size(); ++k) {
     const auto& c = campaign.cases[k];
@@ -67,8 +73,10 @@ std::string describe_plan(const Campaign& campaign, const std::vector<std::strin
     const std::string packing = !c.packing_from.empty() ? "from " + c.packing_from
                                 : c.packing_users.empty() ? "own"
                                                           : fmt::format("own, shared with {}", c.packing_users.size());
-    out += fmt::format("  {:<{}}  {:<12}  {:>14.3g}  {:>10}  {}; {}\n", c.id, width, states[k], c.particle_steps,
-                       states[k] == "finished" ? "-" : scenarios::human_duration(cost.case_seconds[k]), packing,
+    const bool finished = states[k] == "finished";
+    out += fmt::format("  {:<{}}  {:<{}}  {:>14}  {:>10}  {}; {}\n", c.id, width, states[k], state_width,
+                       finished ? std::string("-") : fmt::format("{:.3g}", cost.case_particle_steps[k]),
+                       finished ? "-" : scenarios::human_duration(cost.case_seconds[k]), packing,
                        parameters.empty() ? "(the base scene)" : parameters);
   }
   std::size_t packings = 0;

@@ -6,6 +6,7 @@
 #include "io/results_folder.hpp"
 #include "scenarios/run/scene_run.hpp"
 #include "scenarios/scenario.hpp"
+#include "scenarios/scene_reporting.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -42,6 +43,8 @@ CaseStatus read_case_status(const CampaignLayout& layout, const CampaignCase& c)
       // A damaged checkpoint cannot be continued: the case starts again rather than failing.
       try {
         scenarios::SceneRun::check_checkpoint(dir, &c.scene);
+        const json done = scenarios::value_at(manifest, "/progress/particle_steps");
+        if (done.is_number()) s.particle_steps_done = done.get<double>();
       } catch (const io::ConfigError& e) {
         s.state = CaseState::restartable;
         s.detail = e.reason();

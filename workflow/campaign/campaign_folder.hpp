@@ -35,6 +35,9 @@ enum class CaseState {
 struct CaseStatus {
   CaseState state = CaseState::not_started;
   std::string detail;  // the manifest's status line
+  // Of a case to resume: the particle-steps its checkpoint holds (the manifest's `progress`; 0 when a
+  // build older than that key wrote it).
+  double particle_steps_done = 0.0;
 };
 
 // Reads cases/<id>/manifest.json. Throws io::ConfigError when the folder holds a run of other inputs

@@ -12,6 +12,7 @@
 #include "workflow/campaign/throughput_calibration.hpp"
 #include "scenarios/usable_cores.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -139,16 +140,21 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
   std::vector<CaseStatus> statuses;
   std::vector<std::string> states;
   std::vector<bool> to_run;
+  std::vector<double> done;
   for (const auto& c : campaign.cases) {
     statuses.push_back(read_case_status(layout, c));
-    states.push_back(state_name(statuses.back().state));
-    to_run.push_back(initial_status(statuses.back(), o.retry_failed) == "pending");
+    const CaseStatus& s = statuses.back();
+    states.push_back(state_name(s.state));
+    if (s.state == CaseState::resumable && s.particle_steps_done > 0 && c.particle_steps > 0)
+      states.back() += fmt::format(" ({:.0f} % done)", std::min(99.0, 100.0 * s.particle_steps_done / c.particle_steps));
+    to_run.push_back(initial_status(s, o.retry_failed) == "pending");
+    done.push_back(s.state == CaseState::resumable ? s.particle_steps_done : 0.0);
   }
 
   if (o.report_only) return report_only(campaign, layout);
 
   const Throughput throughput = throughput_for(o, campaign, layout, threads);
-  const CostEstimate cost = estimate_cost(campaign, to_run, throughput, o.slurm_dir.empty() ? jobs : 1 << 20);
+  const CostEstimate cost = estimate_cost(campaign, to_run, throughput, o.slurm_dir.empty() ? jobs : 1 << 20, done);
   const std::string plan = describe_plan(campaign, states, cost, throughput, o.slurm_dir.empty() ? jobs : 0, threads);
   std::cout << plan;
   if (o.slurm_dir.empty() && jobs * threads > cores)
