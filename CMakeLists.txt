@@ -58,8 +58,8 @@ add_subdirectory(workflow)
 add_subdirectory(app)
 
 # `cmake --install build --prefix DIR`: the program, the libraries with their CMake package, the plot
-# scripts (scenarios/CMakeLists.txt), the examples, presets, campaigns and studies in the layout their relative
-# paths expect, and the documentation.
+# scripts (scenarios/ and workflow/CMakeLists.txt), the examples, presets, campaigns and studies in
+# the layout their relative paths expect, and the documentation.
 install(EXPORT sfrdemTargets NAMESPACE sfrdem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sfrdem)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/sfrdemConfig.cmake.in ${CMAKE_BINARY_DIR}/sfrdemConfig.cmake

@@ -30,6 +30,7 @@ inline void run_recording_outcome(io::Manifest& manifest, const scenarios::Scene
     log.emplace(out);
     spdlog::info("{}", starting);
     work();
+    manifest.data()["metrics"] = scenarios::run_metrics(reporting, manifest.data());
   } catch (const scenarios::Interrupted& e) {
     end(spdlog::level::warn, "interrupted: " + std::string(e.what()) + "; continue with --resume " + out);
     throw;
@@ -37,7 +38,6 @@ inline void run_recording_outcome(io::Manifest& manifest, const scenarios::Scene
     end(spdlog::level::err, std::string("failed: ") + e.what());
     throw;
   }
-  manifest.data()["metrics"] = scenarios::run_metrics(reporting, manifest.data());
   end(spdlog::level::info, "finished");
   std::cout << "results in " << out << "\n";
 }

@@ -57,7 +57,13 @@ void check_mapping(const DisplacementMapping& mapping, const std::string& who) {
 
 void check_images(const DisplacementMapping& mapping, const PeriodicImages& images, const std::string& who) {
   const auto* rotation = std::get_if<RotationMapping>(&mapping);
-  if (!rotation || !images.has_wedge()) return;
+  if (!rotation) return;
+  // An angle about the axis has no minimum image across a periodic axis: refuse rather than guess.
+  for (const int across : {first_across(rotation->axis), second_across(rotation->axis)})
+    if (images.periodic[across])
+      throw std::invalid_argument(who + ": the frames are periodic along " + std::string(1, "xyz"[across]) +
+                                  ", across the rotation axis, where an angle cannot be unwrapped");
+  if (!images.has_wedge()) return;
   // The engine's wedge turns about a vertical line.
   if (rotation->axis != 2)
     throw std::invalid_argument(who + ": the frames' wedge turns about the vertical, not about the rotation axis");

@@ -47,7 +47,7 @@ struct DisplacementSample {
 // a slab whose bins and slices lie along one axis, a sign that is not finite and nonzero).
 void check_mapping(const DisplacementMapping& mapping, const std::string& who);
 // Throws std::invalid_argument, naming `who`, for frames whose images the mapping cannot unwrap: a
-// rotation with a wedge that is not about the rotation axis.
+// rotation whose frames are periodic across its axis, or have a wedge that is not about that axis.
 void check_images(const DisplacementMapping& mapping, const PeriodicImages& images, const std::string& who);
 
 // The sample of a particle at `a` in the first frame and `b` in the second (as stored), `dt` apart.

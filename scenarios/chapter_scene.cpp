@@ -168,8 +168,14 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
                [this](std::ostream& out) { save_state(out); },
                options.stop_at);
   run.after_each_checkpoint([&] {
-    manifest.data()["progress"] = run_progress(sim);
-    manifest.write();
+    // A convenience for plans: a manifest that cannot be written now must not fail a run whose
+    // checkpoint was (the manifest is written again at the end, where a failure does count).
+    try {
+      manifest.data()["progress"] = run_progress(sim);
+      manifest.write();
+    } catch (const std::exception& e) {
+      spdlog::warn("{}: the checkpoint's progress is not in manifest.json: {}", name_, e.what());
+    }
   });
   if (options.resume) {
     SceneRun::restore(output_dir_, sim, [this](std::istream& in) { load_state(in); }, config_.json());

@@ -98,6 +98,15 @@ class SiloRunTest(ProgramTest):
     def test_the_run_finished(self):
         self.assertEqual(self.run_folder.status, "finished")
 
+    def test_the_finished_run_keeps_its_metrics_in_its_manifest(self):
+        # What a campaign table would give this run: the silo's comparison, with the run's cost.
+        metrics = self.run_folder.metrics
+        self.assertIsInstance(metrics["width2_slope"]["dem"], float)
+        # The profile heights (2, 4) and the width heights (2, 3) together.
+        self.assertEqual([h["z"] for h in metrics["heights"]], [2.0, 3.0, 4.0])
+        self.assertEqual(metrics["cost"]["particle_steps"], self.run_folder.results["cost"]["particle_steps"])
+        self.assertEqual(metrics["packing"], self.run_folder.results["packing"])
+
     def test_the_last_thermo_row_is_the_final_clock(self):
         # A closing thermo row is written at the final time, with 17 digits: the very double of the
         # manifest's simulated_tau, so equal, not close.
@@ -193,6 +202,8 @@ class CampaignTest(ProgramTest):
         # numbers from the moment it finished.
         written = {entry["id"]: entry for entry in self.campaign.results["cases"]}
         for case in self.campaign.cases:
+            # The run's own record, not campaign.json's row that Case.metrics falls back to.
+            self.assertEqual(Run(case.folder).metrics, written[case.id]["metrics"])
             self.assertEqual(case.metrics, written[case.id]["metrics"])
             self.assertEqual(case.folder, self.campaign.folder / written[case.id]["folder"])
             self.assertEqual(case.packing_from, written[case.id]["packing_from"])
@@ -220,6 +231,7 @@ class OtherScenesCampaignTest(ProgramTest):
             for case in campaign.cases:
                 with self.subTest(scene=name, case=case.id):
                     self.assertEqual(case.status, "finished")
+                    self.assertEqual(Run(case.folder).metrics, written[case.id]["metrics"])
                     self.assertEqual(case.metrics, written[case.id]["metrics"])
 
     def test_the_couette_cases_measured_a_half_width_and_the_box_cases_their_cost(self):

@@ -52,13 +52,15 @@ std::string last_line(const std::string& file) {
 
 bool run_plot_script(const std::string& script, const std::vector<std::string>& arguments, const std::string& folder) {
   const std::string path = (fs::path(scripts_dir()) / script).string();
+  const std::string log = (fs::path(folder) / "plots.log").string();
+  std::error_code ignored;
+  fs::remove(log, ignored);  // an older failure's: it would not describe these figures
   if (!fs::exists(path)) {
     spdlog::warn("plots skipped: {} not found", path);
     return false;
   }
   // Debian's interpreter, where apt puts matplotlib, even when another python3 comes first on PATH.
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string log = (fs::path(folder) / "plots.log").string();
   std::vector<std::string> words{python, path};
   words.insert(words.end(), arguments.begin(), arguments.end());
   words.push_back(folder);
@@ -68,11 +70,11 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
   const int status = std::system(command.c_str());
   if (status != 0) {
     const std::string reason = last_line(log);
-    spdlog::warn("plots skipped: {} failed{} (it needs python3 and matplotlib: Debian python3-matplotlib); its output is in {}",
+    spdlog::warn("plots skipped: {} failed{}; its output is in {} (plots need python3 with matplotlib: Debian "
+                 "python3-matplotlib)",
                  script, reason.empty() ? "" : ": " + reason, log);
     return false;
   }
-  std::error_code ignored;
   fs::remove(log, ignored);
   return true;
 }

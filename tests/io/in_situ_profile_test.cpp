@@ -59,6 +59,14 @@ void expect_same_bins(const T& a, const T& b) {
   EXPECT_GT(samples, 500u);  // the comparison is not vacuous
 }
 
+// A rotation's profile refuses frames periodic across its axis (measure/displacement_mapping.hpp):
+// the Couette profiles compare the two routes on the same frames with x and y closed, which moves
+// no particle (the angles of those that cross are then wrong alike on both routes).
+PositionFrame closed_across_the_axis(PositionFrame f) {
+  f.images.periodic[0] = f.images.periodic[1] = false;
+  return f;
+}
+
 TEST(InSituProfiles, SameNumbersAsFromSnapshotFiles) {
   const fs::path folder = fs::temp_directory_path() / ("sfrdem-in-situ-" + std::to_string(::getpid()));
   fs::remove_all(folder);
@@ -97,7 +105,7 @@ TEST(InSituProfiles, SameNumbersAsFromSnapshotFiles) {
     }
     if (frame == 5) s.remove_where([&](std::size_t k) { return s.particles().x[k].x() < 1.0; });
     silo_live.add_frame(capture_positions(s));
-    couette_live.add_frame(capture_positions(s));
+    couette_live.add_frame(closed_across_the_axis(capture_positions(s)));
     removals.record(s);
     snapshots.push_back((folder / ("frame" + std::to_string(frame) + ".snap")).string());
     write_snapshot(snapshots.back(), snapshot_of(s, frame % 2 == 0));
@@ -105,7 +113,7 @@ TEST(InSituProfiles, SameNumbersAsFromSnapshotFiles) {
   for (const auto& path : snapshots) {
     const SnapshotFrame f = read_snapshot(path);
     silo_files.add_frame(f.positions);
-    couette_files.add_frame(f.positions);
+    couette_files.add_frame(closed_across_the_axis(f.positions));
   }
   fs::remove_all(folder);
 

@@ -115,6 +115,20 @@ TEST(DisplacementMapping, MappingsThatCannotHoldAreRefusedByName) {
   EXPECT_NE(refused(RotationMapping{-1, 0.0, 0.0}).find("my profile: a rotation axis"), std::string::npos);
   EXPECT_EQ(refused(RotationMapping{0, 0.0, 0.0}), "");
 
+  // Across the rotation axis a periodic box has no minimum image for an angle: refused, not guessed.
+  PeriodicImages across;
+  across.periodic = {false, false, true};
+  across.hi = Vec3(1.0, 1.0, 1.0);
+  DisplacementProfile about_y(window, axis, slices, RotationMapping{1, 0.0, 0.0}, "drum profile");
+  try {
+    about_y.add_pair(frame_at(0, 0.0, across), frame_at(1, 1.0, across));
+    ADD_FAILURE() << "frames periodic across the rotation axis were accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("drum profile: the frames are periodic along z, across the rotation axis"),
+              std::string::npos)
+        << e.what();
+  }
+
   // The engine's wedge turns about the vertical: frames with one cannot be unwrapped about x.
   PeriodicImages wedge;
   wedge.wedge_angle = std::numbers::pi / 6.0;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -64,7 +65,8 @@ TEST_F(PlotScript, ThatFailsLeavesItsOutputInPlotsLog) {
   EXPECT_NE(log.find("no column width2_dem in profiles.csv"), std::string::npos) << log;
 }
 
-TEST_F(PlotScript, ThatIsMissingIsSkippedWithoutALog) {
+TEST_F(PlotScript, ThatIsMissingIsSkippedAndNoOlderFailureIsLeft) {
+  std::ofstream(folder_ / "plots.log") << "an older failure\n";
   EXPECT_FALSE(sfrdem::scenarios::run_plot_script("scene/none.py", {"run"}, folder_.string()));
   EXPECT_FALSE(fs::exists(folder_ / "plots.log"));
 }

@@ -36,7 +36,7 @@ inline SceneOutcome run_scene(const nlohmann::json& input, const std::string& di
   options.stop_at = stop_at;
   io::Manifest manifest(dir, {"test", "test"}, "test-scene.json", scene.config.json());
   scene.scenario->run(options, manifest);
-  manifest.set_status("finished");  // as `sfrdem run` does
+  manifest.set_status("finished");  // as `sfrdem run` does (which also records the run's metrics)
   manifest.write();
   return {dir, manifest.data()};
 }

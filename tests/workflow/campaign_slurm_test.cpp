@@ -92,6 +92,19 @@ TEST(CampaignSlurmEndToEnd, AnArrayTaskRunsItsCaseOnceAndTheReportGathersIt) {
   EXPECT_EQ(campaign["cases"][0]["status"], "not started");
   EXPECT_EQ(campaign["cases"][1]["status"], "finished");
   EXPECT_TRUE(campaign["cases"][1]["metrics"]["width2_slope"]["dem"].is_number());
+  // The report also brings the campaign manifest, which no task writes, up to date.
+  const json manifest = read_json(e.dir + "/campaign_manifest.json");
+  EXPECT_EQ(manifest["cases"][0]["status"], "pending");
+  EXPECT_EQ(manifest["cases"][1]["status"], "finished");
+  EXPECT_EQ(manifest["status"], "emitted for Slurm");
+  // Once the other task has run too, the campaign is finished.
+  const auto first = run_program("/bin/bash", {e.dir + "/sweep.slurm", "cases.txt"},
+                                 {"SLURM_ARRAY_TASK_ID=0", std::string("SFRDEM=") + SFRDEM_BINARY});
+  EXPECT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_EQ(run_sfrdem({"sweep", e.campaign_file, "--out", e.dir, "--report-only"}).exit_code, 0);
+  const json done = read_json(e.dir + "/campaign_manifest.json");
+  EXPECT_EQ(done["cases"][0]["status"], "finished");
+  EXPECT_EQ(done["status"], "finished");
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ CostEstimate estimate_cost(const Campaign& campaign, const std::vector<bool>& to
   for (std::size_t k = 0; k < n; ++k) {
     if (!to_run[k]) continue;
     ++e.cases_to_run;
-    // The estimate is the scene's, not a measurement: a case further on than it says has a little left.
+    // The estimate is the scene's, not a measurement: a case further on than it says is priced at 0.
     const double done = k < done_steps.size() ? done_steps[k] : 0.0;
     const double left = std::max(campaign.cases[k].particle_steps - done, 0.0);
     e.case_particle_steps[k] = left;

@@ -1,7 +1,7 @@
 #pragma once
-// The cost of a campaign before it runs: each case's particle-steps (the scene's own estimate), the
-// total, and the time at a measured throughput with N cases at once, a case that starts from
-// another's packing waiting for it.
+// The cost of a campaign before it runs: each case's particle-steps left to run (the scene's own
+// estimate, less what a case to resume has done), the total, and the time at a measured throughput
+// with N cases at once, a case that starts from another's packing waiting for it.
 #include "workflow/campaign/campaign_expansion.hpp"
 #include "workflow/campaign/throughput_calibration.hpp"
 #include "scenarios/report_text.hpp"
@@ -24,8 +24,8 @@ struct CostEstimate {
 CostEstimate estimate_cost(const Campaign& campaign, const std::vector<bool>& to_run, const Throughput& throughput,
                            int jobs, const std::vector<double>& done = {});
 
-// The plan as printed before anything runs: one line per case (parameters, packing, particle-steps,
-// time), then the totals and how the throughput was measured. jobs = 0: a Slurm array, all at once.
+// The plan as printed before anything runs: one line per case (state, particle-steps left, time,
+// packing, parameters), then the totals and how the throughput was measured. jobs = 0: a Slurm array, all at once.
 std::string describe_plan(const Campaign& campaign, const std::vector<std::string>& states, const CostEstimate& cost,
                           const Throughput& throughput, int jobs, int threads);
 

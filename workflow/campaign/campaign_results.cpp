@@ -3,6 +3,7 @@
 #include "io/json_path.hpp"
 #include "io/results_folder.hpp"
 #include "workflow/campaign/replica_groups.hpp"
+#include "scenarios/scene_reporting.hpp"
 
 #include <fmt/format.h>
 

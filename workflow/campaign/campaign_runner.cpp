@@ -6,6 +6,7 @@
 #include "workflow/campaign/case_naming.hpp"
 #include "workflow/campaign/case_processes.hpp"
 #include "scenarios/run/interrupt.hpp"
+#include "scenarios/scene_reporting.hpp"
 
 #include <spdlog/spdlog.h>
 

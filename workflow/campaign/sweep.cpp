@@ -94,9 +94,31 @@ void refuse_another_campaign(const CampaignLayout& layout, const Campaign& campa
 }
 
 // --report-only: campaign.json and report.md from the cases as they are.
+// After Slurm tasks (or a sweep killed outright) the campaign manifest still says what the sweep
+// last saw; the report brings it up to date from the case folders it has just read.
+void update_campaign_manifest(const Campaign& campaign, const CampaignLayout& layout) {
+  if (!fs::exists(layout.manifest_file())) return;
+  json manifest = io::read_json_file(layout.manifest_file());
+  if (!manifest.contains("cases") || manifest["cases"].size() != campaign.cases.size()) return;
+  bool all_finished = true;
+  for (std::size_t k = 0; k < campaign.cases.size(); ++k) {
+    const CaseStatus s = read_case_status(layout, campaign.cases[k]);
+    const std::string status = s.state == CaseState::finished    ? "finished"
+                               : s.state == CaseState::failed    ? s.detail
+                               : s.state == CaseState::resumable ? "interrupted"
+                                                                 : "pending";
+    manifest["cases"][k]["status"] = status;
+    all_finished = all_finished && status == "finished";
+  }
+  if (all_finished) manifest["status"] = "finished";
+  manifest["updated"] = utc_now();
+  write_json(layout.manifest_file(), manifest);
+}
+
 int report_only(const Campaign& campaign, const CampaignLayout& layout) {
   if (!fs::exists(layout.root)) throw io::ConfigError(layout.root, "", "holds no campaign to report on");
   const json results = write_campaign_report(campaign, layout);
+  update_campaign_manifest(campaign, layout);
   std::size_t finished = 0;
   for (const auto& c : results["cases"]) finished += c["status"] == "finished" ? 1 : 0;
   std::cout << "campaign report of " << finished << " finished case" << (finished == 1 ? "" : "s") << " of "
