@@ -92,62 +92,81 @@ HalfWidthFit fit_half_width(const Profile& profile, FitWindow window, FitQuantit
   return fit;
 }
 
-GaussianFit fit_gaussian(const Profile& profile, FitWindow window, std::optional<double> fixed_centre) {
-  check_profile(profile);
+namespace {
+
+// The finite points of a profile inside a window.
+struct WindowPoints {
   std::vector<double> x;
   std::vector<double> v;
+};
+
+WindowPoints finite_points_in(const Profile& profile, FitWindow window) {
+  WindowPoints p;
   for (std::size_t i = 0; i < profile.size(); ++i) {
     if (window.contains(profile.position[i]) && std::isfinite(profile.value[i])) {
-      x.push_back(profile.position[i]);
-      v.push_back(profile.value[i]);
+      p.x.push_back(profile.position[i]);
+      p.v.push_back(profile.value[i]);
     }
   }
-  const std::size_t parameters = fixed_centre ? 2 : 3;
-  if (x.size() < parameters + 1) {
-    throw std::invalid_argument(std::string("fit_gaussian: too few points of '") + profile.quantity + "' in the window " +
-                                window_text(window));
-  }
-  // Start from the moments of the positive part.
+  return p;
+}
+
+// The Gaussian's parameters (amplitude, log variance, centre: the log keeps the variance positive)
+// from the moments of the positive part of the points.
+Eigen::Vector3d gaussian_from_moments(const WindowPoints& p, std::optional<double> fixed_centre) {
   double total = 0.0;
   double first = 0.0;
   double peak = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double w = std::max(v[i], 0.0);
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    const double w = std::max(p.v[i], 0.0);
     total += w;
-    first += w * x[i];
-    peak = std::max(peak, v[i]);
+    first += w * p.x[i];
+    peak = std::max(peak, p.v[i]);
   }
   if (!(total > 0.0)) throw std::invalid_argument("fit_gaussian: no positive values in the window");
-  double centre = fixed_centre ? *fixed_centre : first / total;
+  const double centre = fixed_centre ? *fixed_centre : first / total;
   double second = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) second += std::max(v[i], 0.0) * (x[i] - centre) * (x[i] - centre);
-  // Parameters: amplitude, log variance (keeps the variance positive), centre.
-  Eigen::Vector3d p(peak, std::log(std::max(second / total, 1e-12)), centre);
+  for (std::size_t i = 0; i < p.x.size(); ++i) second += std::max(p.v[i], 0.0) * (p.x[i] - centre) * (p.x[i] - centre);
+  return {peak, std::log(std::max(second / total, 1e-12)), centre};
+}
 
-  const auto residuals = [&](const Eigen::Vector3d& q, Eigen::VectorXd& res, Eigen::MatrixXd* jacobian) {
-    const double variance = std::exp(q[1]);
-    res.resize(static_cast<Eigen::Index>(x.size()));
-    if (jacobian) jacobian->resize(static_cast<Eigen::Index>(x.size()), static_cast<Eigen::Index>(parameters));
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const auto row = static_cast<Eigen::Index>(i);
-      const double d = x[i] - q[2];
-      const double shape = std::exp(-0.5 * d * d / variance);
-      res[row] = q[0] * shape - v[i];
-      if (jacobian) {
-        (*jacobian)(row, 0) = shape;
-        (*jacobian)(row, 1) = q[0] * shape * 0.5 * d * d / variance;
-        if (parameters == 3) (*jacobian)(row, 2) = q[0] * shape * d / variance;
-      }
+// The residuals A exp(-(x - x0)^2 / (2 var)) - v at the parameters q, and their Jacobian in the
+// `free` first parameters (2: the centre held, 3: all).
+void gaussian_residuals(const WindowPoints& p, Eigen::Index free, const Eigen::Vector3d& q, Eigen::VectorXd& res,
+                        Eigen::MatrixXd* jacobian) {
+  const double variance = std::exp(q[1]);
+  res.resize(static_cast<Eigen::Index>(p.x.size()));
+  if (jacobian) jacobian->resize(static_cast<Eigen::Index>(p.x.size()), free);
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    const double d = p.x[i] - q[2];
+    const double shape = std::exp(-0.5 * d * d / variance);
+    res[row] = q[0] * shape - p.v[i];
+    if (jacobian) {
+      (*jacobian)(row, 0) = shape;
+      (*jacobian)(row, 1) = q[0] * shape * 0.5 * d * d / variance;
+      if (free == 3) (*jacobian)(row, 2) = q[0] * shape * d / variance;
     }
-  };
+  }
+}
 
-  GaussianFit fit;
+struct LeastSquares {
+  Eigen::Vector3d parameters;
+  double cost = 0.0;  // the sum of squared residuals
+  int iterations = 0;
+  bool converged = false;
+};
+
+// Levenberg-Marquardt from `start`, at most 200 iterations of at most 40 damping attempts each.
+LeastSquares fit_by_levenberg_marquardt(const WindowPoints& points, Eigen::Index free, Eigen::Vector3d start) {
+  LeastSquares fit;
+  Eigen::Vector3d& p = fit.parameters;
+  p = start;
   Eigen::VectorXd res;
   Eigen::MatrixXd jacobian;
-  residuals(p, res, &jacobian);
+  gaussian_residuals(points, free, p, res, &jacobian);
   double cost = res.squaredNorm();
   double damping = 1e-3;
-  const auto free = static_cast<Eigen::Index>(parameters);
   for (fit.iterations = 1; fit.iterations <= 200; ++fit.iterations) {
     const Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
     const Eigen::VectorXd gradient = jacobian.transpose() * res;
@@ -161,7 +180,7 @@ GaussianFit fit_gaussian(const Profile& profile, FitWindow window, std::optional
       Eigen::Vector3d trial = p;
       trial.head(free) += step;
       Eigen::VectorXd trial_res;
-      residuals(trial, trial_res, nullptr);
+      gaussian_residuals(points, free, trial, trial_res, nullptr);
       const double trial_cost = trial_res.squaredNorm();
       if (trial_cost <= cost) {
         relative_step = step.norm() / (p.head(free).norm() + 1e-300);
@@ -178,18 +197,37 @@ GaussianFit fit_gaussian(const Profile& profile, FitWindow window, std::optional
       fit.converged = gradient.norm() <= 1e-8 * std::sqrt(normal.diagonal().sum() * (cost + 1e-300)) + 1e-300;
       break;
     }
-    residuals(p, res, &jacobian);
+    gaussian_residuals(points, free, p, res, &jacobian);
     if (relative_step < 1e-12 || previous_cost - cost <= 1e-15 * previous_cost) {
       fit.converged = true;
       break;
     }
   }
-  fit.amplitude = p[0];
-  fit.variance = std::exp(p[1]);
-  fit.centre = p[2];
+  fit.cost = cost;
+  return fit;
+}
+
+}  // namespace
+
+GaussianFit fit_gaussian(const Profile& profile, FitWindow window, std::optional<double> fixed_centre) {
+  check_profile(profile);
+  const WindowPoints points = finite_points_in(profile, window);
+  const std::size_t parameters = fixed_centre ? 2 : 3;
+  if (points.x.size() < parameters + 1) {
+    throw std::invalid_argument(std::string("fit_gaussian: too few points of '") + profile.quantity + "' in the window " +
+                                window_text(window));
+  }
+  const LeastSquares least = fit_by_levenberg_marquardt(points, static_cast<Eigen::Index>(parameters),
+                                                        gaussian_from_moments(points, fixed_centre));
+  GaussianFit fit;
+  fit.iterations = least.iterations;
+  fit.converged = least.converged;
+  fit.amplitude = least.parameters[0];
+  fit.variance = std::exp(least.parameters[1]);
+  fit.centre = least.parameters[2];
   fit.window = window;
-  fit.points = x.size();
-  fit.residual_rms = std::sqrt(cost / static_cast<double>(x.size()));
+  fit.points = points.x.size();
+  fit.residual_rms = std::sqrt(least.cost / static_cast<double>(points.x.size()));
   return fit;
 }
 
