@@ -15,7 +15,10 @@ const CommandRegistration registration{"sweep", [](CLI::App& program) {
       "sweep", "run a campaign: one case per parameter value, N at a time, resumable, then one report for the study");
   sweep->add_option("file", o->campaign_file, "campaign JSON file")->required()->check(CLI::ExistingFile);
   sweep->add_option("--out", o->out, "campaign folder (default results/<file stem>)");
-  sweep->add_option("--jobs", o->jobs, "cases run at once")->check(CLI::Range(1, 1024));
+  sweep->add_option("--jobs", o->jobs,
+                    "cases run at once (default: one per core this process may use, on one thread each, at most the "
+                    "cases to run)")
+      ->check(CLI::Range(1, 1024));
   sweep->add_option("--threads", o->threads, "threads per case (default: the cores this process may use / jobs, at least 1)")
       ->check(CLI::Range(1, 1024));
   sweep->add_option("--emit-slurm", o->slurm_dir,

@@ -8,9 +8,12 @@
 #include "workflow/campaign/campaign_cost.hpp"
 #include "workflow/campaign/campaign_expansion.hpp"
 #include "workflow/campaign/throughput_calibration.hpp"
+#include "scenarios/usable_cores.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace sfrdem::testing {
@@ -74,6 +77,25 @@ TEST(CampaignCost, DryRunPrintsThePlanAndWritesNothing) {
                            "2 at a time", "dry run"})
     EXPECT_NE(r.output.find(part), std::string::npos) << part << " in " << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/results"));
+}
+
+TEST(CampaignCost, ByDefaultCasesRunOnePerCoreOnOneThreadEachAndALoneCaseTakesEveryCore) {
+  const int cores = scenarios::usable_cores();  // what the child sweep will see too
+  const std::string dir = fresh_folder("campaign-default-jobs");
+  const auto plan_of = [&](const char* vary) {
+    json campaign = json::parse(std::string(R"({"campaign": "jobs", "vary": )") + vary + "}");
+    campaign["base"] = quick_silo();
+    const std::string file = write_json_file(dir, "jobs.json", campaign);
+    const auto r = run_sfrdem({"sweep", file, "--dry-run", "--out", dir + "/results", "--throughput", "2e6"});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return r.output;
+  };
+  const auto at_a_time = [](int jobs, int threads) {
+    return fmt::format("{} at a time with {} thread{} each", jobs, threads, threads == 1 ? "" : "s");
+  };
+  const int two = std::min(cores, 2);
+  EXPECT_NE(plan_of(R"({"seed": [1, 2]})").find(at_a_time(two, std::max(1, cores / two))), std::string::npos);
+  EXPECT_NE(plan_of(R"({"seed": [1]})").find(at_a_time(1, cores)), std::string::npos);
 }
 
 }  // namespace

@@ -126,6 +126,16 @@ int report_only(const Campaign& campaign, const CampaignLayout& layout) {
   return 0;
 }
 
+// Cases at once: as asked, else one per core on one thread each, but no more than there are cases to
+// run (a lone case takes every core). Cases side by side scale better than threads in one case: on
+// this 2-core machine a campaign of two small Couette cells finished 1.38x sooner as 2 cases x 1
+// thread than as 1 case x 2 threads (bench/README.md, "Campaign throughput").
+int jobs_for(const SweepOptions& o, int cores, int cases_to_run) {
+  if (o.jobs > 0) return o.jobs;
+  const int per_case = o.threads > 0 ? o.threads : 1;
+  return std::max(1, std::min(std::max(1, cores / per_case), cases_to_run));
+}
+
 // --emit-slurm: the manifest, the case files and a job array whose time limit fits the longest case.
 int emit_slurm(const Campaign& campaign, const CampaignLayout& layout, json manifest, const CostEstimate& cost,
                const SweepOptions& o, int threads) {
@@ -152,8 +162,6 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
   const CampaignLayout layout{root};
   refuse_another_campaign(layout, campaign);
   const int cores = scenarios::usable_cores();
-  const int jobs = std::max(1, o.jobs);
-  const int threads = o.threads > 0 ? o.threads : std::max(1, cores / jobs);
 
   // Taken before the cases' states are read, when the folder exists: a killed sweep's cases may still
   // be writing their last checkpoint or finishing (dry runs read without it: they write nothing).
@@ -172,6 +180,8 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
     to_run.push_back(initial_status(s, o.retry_failed) == "pending");
     done.push_back(s.state == CaseState::resumable ? s.particle_steps_done : 0.0);
   }
+  const int jobs = jobs_for(o, cores, static_cast<int>(std::count(to_run.begin(), to_run.end(), true)));
+  const int threads = o.threads > 0 ? o.threads : std::max(1, cores / jobs);
 
   if (o.report_only) return report_only(campaign, layout);
 

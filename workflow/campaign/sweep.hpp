@@ -12,8 +12,8 @@ struct SweepOptions {
   std::string campaign_file;
   std::string out;         // the campaign folder; default results/<campaign file stem>
   std::string slurm_dir;   // --emit-slurm: expand into this folder and write the Slurm files; run nothing
-  int jobs = 1;            // cases at once
-  int threads = 0;         // per case; 0: max(1, hardware threads / jobs)
+  int jobs = 0;            // cases at once; 0: one per core (on one thread each), at most the cases to run
+  int threads = 0;         // per case; 0: max(1, cores / jobs)
   double throughput = 0;   // particle-steps/s per case for the estimate; 0: measure it
   bool dry_run = false;    // validate and print the plan and cost; write nothing
   bool report_only = false;
