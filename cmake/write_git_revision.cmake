@@ -13,7 +13,7 @@ else()
   execute_process(COMMAND git --no-optional-locks diff --quiet HEAD -- WORKING_DIRECTORY ${SOURCE_DIR}
                   RESULT_VARIABLE differs ERROR_QUIET)
   execute_process(COMMAND git --no-optional-locks ls-files --others --exclude-standard -- app engine io measure
-                          scenarios sfr cmake CMakeLists.txt
+                          scenarios sfr workflow cmake CMakeLists.txt
                   WORKING_DIRECTORY ${SOURCE_DIR} OUTPUT_VARIABLE untracked OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   if(differs EQUAL 1 OR untracked)
     string(APPEND revision "-modified")

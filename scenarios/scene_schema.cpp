@@ -1,5 +1,7 @@
 #include "scenarios/scene_schema.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace sfrdem::scenarios {
@@ -51,6 +53,14 @@ io::Schema output_schema() {
            "checkpoints (also written on SIGINT/SIGTERM); 0: only then");
   s.number("output.thermo_every", 1.0, "tau", Range::positive(), "rows of thermo.csv");
   return s;
+}
+
+void check_frame_count(const io::Config& c, const std::string& key, double every, double span, const std::string& what) {
+  const double frames = span / every;
+  if (!(frames <= kMostFrames))
+    c.error(key, fmt::format("gives {:.3g} frames over {} ({:.6g} tau); at most {:.0f}: every pair of frames is a "
+                             "time block the profiles keep in memory",
+                             frames, what, span, kMostFrames));
 }
 
 }  // namespace sfrdem::scenarios

@@ -15,4 +15,11 @@ double packing_tau(const io::Config& config, double particles, double base_area)
 // output.*: intervals of dumps, VTK and checkpoints in tau.
 io::Schema output_schema();
 
+// The most frames a scene's displacement method may take over a span: each pair of frames is a time
+// block whose bins the profiles keep in memory (the thesis's shear takes 550, its silo 40).
+inline constexpr double kMostFrames = 1e5;
+// Refuses (io::ConfigError on `key`) a frame interval `every` that gives more than kMostFrames
+// frames over `span` tau ("the shear", "the window").
+void check_frame_count(const io::Config& c, const std::string& key, double every, double span, const std::string& what);
+
 }  // namespace sfrdem::scenarios

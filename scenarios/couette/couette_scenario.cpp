@@ -106,6 +106,8 @@ class CouetteScenario : public ChapterScene {
     frame_every_ = or_default(c, "measure.snapshot_every", 0.02 / omega_);
     history_block_ = or_default(c, "measure.history_block", 1.0 / omega_);
     if (history_block_ < frame_every_ - 1e-9) c.error("measure.history_block", "is shorter than the frame interval");
+    check_frame_count(c, "measure.snapshot_every", frame_every_, duration_, "the shear");
+    if (c.integer("measure.blocks") > kMostFrames) c.error("measure.blocks", "must be at most 100000");
     if (window_hi_ <= window_lo_) c.error("measure.window_end", "must be later than the window start");
     if (window_hi_ > duration_ + 1e-9) c.error("measure.window_end", "lies beyond the shearing time");
     if (c.number("measure.slice_hi") <= c.number("measure.slice_lo")) c.error("measure.slice_hi", "must exceed slice_lo");

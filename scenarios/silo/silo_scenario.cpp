@@ -88,6 +88,9 @@ class SiloScenario : public ChapterScene {
       c.error("measure.window_end", "must be later than measure.window_start");
     if (c.number("measure.window_end") > c.number("drain.duration") + 1e-9)
       c.error("measure.window_end", "lies beyond drain.duration");
+    check_frame_count(c, "measure.snapshot_every", c.number("measure.snapshot_every"), c.number("drain.duration"),
+                      "the drain");
+    if (c.integer("measure.blocks") > kMostFrames) c.error("measure.blocks", "must be at most 100000");
     if (c.text("measure.from") == "snapshots" && !c.boolean("measure.write_snapshots"))
       c.error("measure.from", "snapshots needs measure.write_snapshots");
     if (c.number("packing.pour.z_hi") <= c.number("packing.pour.z_lo"))

@@ -97,6 +97,18 @@ TEST(BadInput, FillInnerRadiusOnlyForPoursAndClearOfTheAxis) {
                  "geometry.fill_inner_radius", "too close to the axis");
 }
 
+// Found by the fuzz harness's long mode: a frame interval scaled by 1e-9, or a shear or drain a billion
+// times longer, asked the profiles for a time block per frame pair and failed with std::bad_alloc.
+TEST(BadInput, MoreFramesThanTheProfilesCanHold) {
+  expect_refused({{"scenario", "couette"}, {"measure", {{"snapshot_every", 2e-9}}}}, "measure.snapshot_every",
+                 "frames over the shear");
+  expect_refused({{"scenario", "couette"}, {"shear", {{"duration", 1e18}}}}, "measure.snapshot_every",
+                 "frames over the shear");
+  expect_refused({{"scenario", "silo"}, {"measure", {{"snapshot_every", 2e-9}}}}, "measure.snapshot_every",
+                 "frames over the drain");
+  expect_refused({{"scenario", "silo"}, {"measure", {{"blocks", 1000000000}}}}, "measure.blocks", "at most 100000");
+}
+
 // The engine refuses a particle nearer than twice (diameter + skin) = 2.2 d to its own periodic
 // image once the run has begun; the scenes refuse such geometry up front.
 TEST(BadInput, PeriodicImagesNearerThanTheInteractionRange) {

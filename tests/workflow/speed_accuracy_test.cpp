@@ -186,6 +186,9 @@ TEST(SpeedAccuracyInput, BadStudiesAreRefusedAtTheirKey) {
        "variants[0][\"contact.mu\"]", "variant 'a'"},
       {"box", json{{"study", "t"}, {"base", {{"scenario", "box"}}}, {"variants", json::array()}}, "base.scenario",
        "scenario 'box' reports none (use one of: couette, silo)"},
+      // Found by the fuzz harness's long mode: a scenario that is not a string escaped as a JSON error.
+      {"not-a-name", json{{"study", "t"}, {"base", {{"scenario", true}}}, {"variants", json::array()}}, "base.scenario",
+       "must name its scenario"},
   };
   const std::string dir = fresh_folder("speed-accuracy-input");
   for (const auto& c : cases) {

@@ -154,13 +154,17 @@ SpeedAccuracySpec read_speed_accuracy_file(const std::string& file, bool full) {
   spec.campaign = campaign::parse_campaign(as_campaign, file);
   spec.description = spec.campaign.description;
   spec.campaign.share_packings = false;  // every variant builds its own packing, from the same seed
-  const std::string scenario = spec.campaign.base.value("scenario", "");
+  const std::string scenario_key = spec.campaign.base_where.empty() ? "scenario" : "base.scenario";
+  const auto named = spec.campaign.base.find("scenario");
+  if (named == spec.campaign.base.end() || !named->is_string())
+    throw io::ConfigError(spec.campaign.base_file, scenario_key, "the base scene must name its scenario (a string)");
+  const std::string scenario = named->get<std::string>();
   const scenarios::ScenarioType* type = scenarios::ScenarioRegistry::find(scenario);
   if (!type || type->reporting.observables.empty()) {
     std::string judged;
     for (const scenarios::ScenarioType* t : scenarios::ScenarioRegistry::all())
       if (!t->reporting.observables.empty()) judged += (judged.empty() ? "" : ", ") + t->name;
-    throw io::ConfigError(spec.campaign.base_file, spec.campaign.base_where.empty() ? "scenario" : "base.scenario",
+    throw io::ConfigError(spec.campaign.base_file, scenario_key,
                           "the study judges the observables a scene reports, and scenario '" + scenario +
                               "' reports none (use one of: " + judged + ")");
   }
