@@ -2,6 +2,7 @@
 
 #include "io/json_path.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -9,14 +10,20 @@ namespace sfrdem::io {
 
 using nlohmann::json;
 
-json read_json_file(const std::string& path) {
+namespace {
+
+// The file's JSON (comments allowed), or a ConfigError naming it: where the syntax breaks, or what
+// the parser could not hold (a number beyond a double's range).
+template <class Json>
+Json parse_json_file(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw ConfigError(path, "", "is a folder, not a JSON file");
   std::ifstream in(path);
   if (!in) throw ConfigError(path, "", "cannot open the file");
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
   try {
-    return json::parse(text, nullptr, true, /*ignore_comments=*/true);
+    return Json::parse(text, nullptr, true, /*ignore_comments=*/true);
   } catch (const json::parse_error& e) {
     // Turn the byte offset into a line and column.
     std::size_t line = 1, column = 1;
@@ -33,7 +40,20 @@ json read_json_file(const std::string& path) {
     if (colon != std::string::npos) what = what.substr(colon + 2);
     throw ConfigError(path, "", "malformed JSON at line " + std::to_string(line) + ", column " +
                                     std::to_string(column) + ": " + what);
+  } catch (const json::exception& e) {
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    throw ConfigError(path, "", "malformed JSON: " + what);
   }
+}
+
+}  // namespace
+
+json read_json_file(const std::string& path) { return parse_json_file<json>(path); }
+
+nlohmann::ordered_json read_ordered_json_file(const std::string& path) {
+  return parse_json_file<nlohmann::ordered_json>(path);
 }
 
 const nlohmann::json& Config::at(const std::string& path) const {

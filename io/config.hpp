@@ -13,8 +13,11 @@
 
 namespace sfrdem::io {
 
-// Reads and parses a JSON file; a syntax error names the file, line and column.
+// Reads and parses a JSON file (comments allowed); a syntax error names the file, line and column, a
+// number beyond a double the file, a folder is refused.
 nlohmann::json read_json_file(const std::string& path);
+// The same with the keys in the file's order (campaigns and studies list their cases and variants so).
+nlohmann::ordered_json read_ordered_json_file(const std::string& path);
 
 class Config {
  public:

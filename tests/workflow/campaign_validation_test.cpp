@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 namespace sfrdem::testing {
 namespace {
@@ -39,6 +40,22 @@ TEST(CampaignValidation, UnknownBaseSceneIsRefused) {
                   {"base.scenario", "unknown scenario 'hopper'", "couette", "silo"}});
   expect_refused({"missing-base-file", json::parse(R"({"campaign": "t", "base": "no/such/scene.json"})"),
                   {"base", "does not exist"}});
+  // Found by the fuzz harness's long mode: an empty name is the campaign's own folder, which was read
+  // as JSON and refused under the folder's name, not the campaign's.
+  expect_refused({"base-folder", json::parse(R"({"campaign": "t", "base": ""})"), {"base", "is a folder, not a scene file"}});
+}
+
+// Found by the fuzz harness's long mode: a number beyond a double's range escaped the JSON reader as
+// the parser's own exception. It is a malformed file like any other.
+TEST(CampaignValidation, ANumberBeyondADoubleIsMalformedJson) {
+  const std::string dir = fresh_folder("campaign-refused-overflow");
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/overflow.json";
+  std::ofstream(file) << R"({"campaign": "t", "base": {"scenario": "silo", "contact": {"mu": 9.2e41466249630105}}})";
+  const auto result = run_sfrdem({"sweep", file, "--out", dir + "/results", "--throughput", "1e7"});
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(file + ": malformed JSON: number overflow"), std::string::npos) << result.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/results"));
 }
 
 TEST(CampaignValidation, EmptyListsAreRefused) {

@@ -4,9 +4,7 @@
 #include "io/config_error.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 namespace sfrdem::workflow::campaign {
 
@@ -82,6 +80,7 @@ CampaignSpec parse_campaign(const ordered_json& input, const std::string& file) 
   if (base.is_string()) {
     const fs::path path = fs::path(file).parent_path() / base.get<std::string>();
     if (!fs::exists(path)) throw io::ConfigError(file, "base", "the base scene file " + path.string() + " does not exist");
+    if (fs::is_directory(path)) throw io::ConfigError(file, "base", path.string() + " is a folder, not a scene file");
     spec.base_file = path.lexically_normal().string();
     spec.base = io::read_json_file(spec.base_file);
   } else if (base.is_object()) {
@@ -96,12 +95,6 @@ CampaignSpec parse_campaign(const ordered_json& input, const std::string& file) 
   return spec;
 }
 
-CampaignSpec read_campaign_file(const std::string& file) {
-  io::read_json_file(file);  // a syntax error is reported with its line and column
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_campaign(ordered_json::parse(text.str(), nullptr, true, /*ignore_comments=*/true), file);
-}
+CampaignSpec read_campaign_file(const std::string& file) { return parse_campaign(io::read_ordered_json_file(file), file); }
 
 }  // namespace sfrdem::workflow::campaign

@@ -7,9 +7,7 @@
 #include "scenarios/scene_builder.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 namespace sfrdem::workflow {
@@ -125,11 +123,7 @@ std::vector<campaign::Setting> knob_settings(const io::Config& scene, double sca
 }
 
 SpeedAccuracySpec read_speed_accuracy_file(const std::string& file, bool full) {
-  io::read_json_file(file);  // a syntax error is reported with its line and column
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  const ordered_json input = ordered_json::parse(text.str(), nullptr, true, /*ignore_comments=*/true);
+  const ordered_json input = io::read_ordered_json_file(file);
   SpeedAccuracySpec spec;
   spec.file = file;
   if (!input.is_object()) throw io::ConfigError(file, "", "a speed-accuracy study must be a JSON object");
