@@ -93,7 +93,6 @@ void refuse_another_campaign(const CampaignLayout& layout, const Campaign& campa
                                                campaign.spec.name + "': use another --out");
 }
 
-// --report-only: campaign.json and report.md from the cases as they are.
 // After Slurm tasks (or a sweep killed outright) the campaign manifest still says what the sweep
 // last saw; the report brings it up to date from the case folders it has just read.
 void update_campaign_manifest(const Campaign& campaign, const CampaignLayout& layout) {
@@ -115,6 +114,7 @@ void update_campaign_manifest(const Campaign& campaign, const CampaignLayout& la
   write_json(layout.manifest_file(), manifest);
 }
 
+// --report-only: campaign.json and report.md from the cases as they are.
 int report_only(const Campaign& campaign, const CampaignLayout& layout) {
   if (!fs::exists(layout.root)) throw io::ConfigError(layout.root, "", "holds no campaign to report on");
   const json results = write_campaign_report(campaign, layout);
