@@ -49,6 +49,19 @@ function(sfrdem_installed_library target folder)
           FILES_MATCHING PATTERN "*.hpp")
 endfunction()
 
+# The plots are drawn by matplotlib scripts kept beside the code that calls them. The program finds
+# them in share/sfrdem/scripts beside itself (scenarios/comparison/run_report.cpp): this copies the
+# calling folder's *.py there in the build folder, keeping their subfolders, and installs them there
+# under the prefix.
+function(sfrdem_plot_scripts)
+  file(GLOB_RECURSE scripts RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.py)
+  foreach(script ${scripts})
+    configure_file(${script} ${CMAKE_BINARY_DIR}/share/sfrdem/scripts/${script} COPYONLY)
+    get_filename_component(folder ${script} DIRECTORY)
+    install(FILES ${script} DESTINATION ${CMAKE_INSTALL_DATADIR}/sfrdem/scripts/${folder})
+  endforeach()
+endfunction()
+
 add_subdirectory(engine)
 add_subdirectory(sfr)
 add_subdirectory(measure)
@@ -58,7 +71,7 @@ add_subdirectory(workflow)
 add_subdirectory(app)
 
 # `cmake --install build --prefix DIR`: the program, the libraries with their CMake package, the plot
-# scripts (scenarios/ and workflow/CMakeLists.txt), the examples, presets, campaigns and studies in
+# scripts (sfrdem_plot_scripts above), the examples, presets, campaigns and studies in
 # the layout their relative paths expect, and the documentation.
 install(EXPORT sfrdemTargets NAMESPACE sfrdem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sfrdem)
 include(CMakePackageConfigHelpers)

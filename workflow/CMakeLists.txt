@@ -7,11 +7,5 @@ file(GLOB_RECURSE WORKFLOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(sfrdem_workflow OBJECT ${WORKFLOW_SOURCES})
 target_include_directories(sfrdem_workflow PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sfrdem_workflow PUBLIC sfrdem_scenarios PRIVATE sfrdem_options)
-# The studies' charts go beside the scenes' plot scripts in share/sfrdem/scripts (found as the
-# scenes' are: scenarios/comparison/run_report.cpp).
-file(GLOB_RECURSE WORKFLOW_SCRIPTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.py)
-foreach(script ${WORKFLOW_SCRIPTS})
-  configure_file(${script} ${CMAKE_BINARY_DIR}/share/sfrdem/scripts/${script} COPYONLY)
-  get_filename_component(folder ${script} DIRECTORY)
-  install(FILES ${script} DESTINATION ${CMAKE_INSTALL_DATADIR}/sfrdem/scripts/${folder})
-endforeach()
+# The studies' charts beside the scenes' plot scripts in share/sfrdem/scripts.
+sfrdem_plot_scripts()

@@ -32,7 +32,7 @@ SILO_SCENE = {
     "output": {"dump_every": 1, "compress": True},
 }
 
-# tests/support/program_support.hpp quick_silo(): 150 particles, a case in about a second.
+# tests/support/scene_fixtures.hpp quick_silo(): 150 particles, a case in about a second.
 QUICK_SILO = {
     "scenario": "silo", "time": {"dt": 2e-4},
     "geometry": {"half_width": 5, "depth": 3, "orifice_half_width": 1.5},

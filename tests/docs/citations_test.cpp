@@ -2,6 +2,8 @@
 // sources, help texts, scene files and docs names a file and a section that exist, every relative
 // Markdown link leads to a file, and nothing outside the benchmarks' path options points at the
 // specification folder beside the repository, which a clone does not have.
+#include "text_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -19,12 +21,7 @@ namespace {
 
 const fs::path kSource = SFRDEM_SOURCE_DIR;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using sfrdem::testing::read_text;
 
 // The project's own text files: what a clone holds, without build folders or run results.
 std::vector<fs::path> project_text_files() {

@@ -2,6 +2,7 @@
 // opening again from a table restored to fewer rows (a run resumed from its last checkpoint) drops
 // the rows appended after it.
 #include "io/growing_csv.hpp"
+#include "text_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,13 +14,6 @@
 
 namespace sfrdem::io {
 namespace {
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string fresh_path() {
   const auto dir = std::filesystem::temp_directory_path() / ("sfrdem-growing-csv-" + std::to_string(::getpid()));
@@ -33,11 +27,11 @@ TEST(GrowingCsv, EveryRowIsOnDiskOnceAddedAndTheFileEndsAsTheTableWritesIt) {
   GrowingCsv csv({"time", "energy"});
   csv.add_row({0.0, 1.5});  // before open(): in the table only
   csv.open(path);
-  EXPECT_EQ(read_file(path), "time,energy\n0,1.5\n");
+  EXPECT_EQ(testing::read_text(path), "time,energy\n0,1.5\n");
   csv.add_row({1.0, 0.1});
-  EXPECT_EQ(read_file(path), "time,energy\n0,1.5\n1,0.10000000000000001\n");
+  EXPECT_EQ(testing::read_text(path), "time,energy\n0,1.5\n1,0.10000000000000001\n");
   csv.add_row({2.0, std::nan("")});
-  EXPECT_EQ(read_file(path), csv.table().text());
+  EXPECT_EQ(testing::read_text(path), csv.table().text());
   EXPECT_EQ(CsvTable::read(path).column("energy")[1], 0.1) << "full precision";
 }
 
@@ -52,13 +46,13 @@ TEST(GrowingCsv, OpeningFromARestoredTableDropsTheRowsAppendedAfterIt) {
     run.add_row({1.0});
     run.add_row({2.0});
   }  // killed here: the file has rows the checkpoint does not
-  EXPECT_EQ(read_file(path), "time\n0\n1\n2\n");
+  EXPECT_EQ(testing::read_text(path), "time\n0\n1\n2\n");
   GrowingCsv resumed({"time"});
   resumed.table().load(checkpoint);
   resumed.open(path);
-  EXPECT_EQ(read_file(path), "time\n0\n");
+  EXPECT_EQ(testing::read_text(path), "time\n0\n");
   resumed.add_row({1.0});
-  EXPECT_EQ(read_file(path), "time\n0\n1\n");
+  EXPECT_EQ(testing::read_text(path), "time\n0\n1\n");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "io/vtk_file.hpp"
 
 #include "../engine/test_support.hpp"
+#include "text_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,12 +33,7 @@ struct TempFolder {
   ~TempFolder() { fs::remove_all(path); }
 };
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using sfrdem::testing::read_text;
 
 std::string attribute(const std::string& tag, const std::string& name) {
   const auto a = tag.find(" " + name + "=\"");

@@ -55,9 +55,11 @@ TEST(DisplacementMapping, ADrumTurningAboutAHorizontalAxisGivesItsAngularVelocit
       const BinTotals t = bins.pooled(slice, bin);
       samples += t.count;
       if (t.count == 0) continue;
-      // A rigid turn: every sample is omega, up to the rounding of two atan2 over dt.
-      EXPECT_NEAR(t.mean(), omega, 1e-13) << "slice " << slice << ", r = " << bins.axis().centre(bin);
-      EXPECT_NEAR(t.sum_squares / t.count - t.mean() * t.mean(), 0.0, 1e-13);
+      // A rigid turn: every sample is omega, up to the rounding of the positions (|x| < 20 d, ulps of
+      // 4e-15 d, over r >= 2 d and dt = 2 tau: 1e-15 per tau) and of two atan2 (measured: 3e-17).
+      EXPECT_NEAR(t.mean(), omega, 1e-15) << "slice " << slice << ", r = " << bins.axis().centre(bin);
+      // ... so every sample alike: the spread of values 1e-15 apart (measured: 1e-18, rounding).
+      EXPECT_NEAR(t.sum_squares / t.count - t.mean() * t.mean(), 0.0, 1e-17);
     }
   // Every particle of every pair, each in the one slice its midpoint along y lies in: the midpoint
   // of the displacement unwrapped across y = 10, not of the two stored positions.
@@ -93,7 +95,8 @@ TEST(DisplacementMapping, ASlabAlongOtherAxesGivesTheVelocityComponentItNames) {
   for (int bin = 0; bin < 8; ++bin) {
     const BinTotals t = profile.bins().pooled(0, bin);
     EXPECT_EQ(t.count, 10u * 4u) << "y bin " << bin;
-    EXPECT_NEAR(t.mean(), u, 1e-14) << "y bin " << bin;
+    // The rounding of positions below 4 d (ulps of 9e-16) over dt = 0.5 tau (measured: 1.7e-16).
+    EXPECT_NEAR(t.mean(), u, 2e-15) << "y bin " << bin;
   }
 }
 

@@ -1,26 +1,19 @@
 // The plot scripts are run with their arguments intact (no shell reads a folder's name), and a script
 // that fails is reported with its own last words, its whole output kept in the folder's plots.log.
 #include "scenarios/comparison/run_report.hpp"
+#include "text_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_all(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class PlotScript : public ::testing::Test {
  protected:
@@ -54,13 +47,13 @@ class PlotScript : public ::testing::Test {
 
 TEST_F(PlotScript, GetsEveryArgumentAsItIsAndLeavesNoLogWhenItWorks) {
   ASSERT_TRUE(sfrdem::scenarios::run_plot_script("scene/echo.py", {"run", "a b"}, folder_.string()));
-  EXPECT_EQ(read_all(folder_ / "argv.txt"), "run\na b\n" + folder_.string());
+  EXPECT_EQ(sfrdem::testing::read_text(folder_ / "argv.txt"), "run\na b\n" + folder_.string());
   EXPECT_FALSE(fs::exists(folder_ / "plots.log"));
 }
 
 TEST_F(PlotScript, ThatFailsLeavesItsOutputInPlotsLog) {
   EXPECT_FALSE(sfrdem::scenarios::run_plot_script("scene/fail.py", {"campaign"}, folder_.string()));
-  const std::string log = read_all(folder_ / "plots.log");
+  const std::string log = sfrdem::testing::read_text(folder_ / "plots.log");
   EXPECT_NE(log.find("drawing ['campaign'"), std::string::npos) << log;
   EXPECT_NE(log.find("no column width2_dem in profiles.csv"), std::string::npos) << log;
 }

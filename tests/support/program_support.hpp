@@ -1,7 +1,8 @@
 #pragma once
 // Helpers of the tests that run the sfrdem program (SFRDEM_BINARY) in the foreground or start it in
-// the background to signal it: a silo small enough that a case runs in about a second, and files
-// written into a fresh folder.
+// the background to signal it, with the scenes they run it on (scene_fixtures.hpp's quick_silo, a case
+// in about a second) and files written into a fresh folder.
+#include "scene_fixtures.hpp"
 #include "scene_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -22,21 +23,6 @@
 extern char** environ;
 
 namespace sfrdem::testing {
-
-// 150 particles between walls at +-5 d: packing, drain and measurement in well under a second.
-inline nlohmann::json quick_silo() {
-  return nlohmann::json::parse(R"({
-    "scenario": "silo",
-    "time": {"dt": 2e-4},
-    "geometry": {"half_width": 5, "depth": 3, "orifice_half_width": 1.5},
-    "particles": {"count": 150},
-    "packing": {"method": "generate", "generate": {"fraction": 0.34}, "settle_ke": 1e-4},
-    "drain": {"duration": 3},
-    "measure": {"window_start": 1, "window_end": 3, "blocks": 2, "snapshot_every": 0.5,
-                "heights": [1.5, 3], "width_heights": [1, 2, 3], "write_snapshots": false},
-    "output": {"checkpoint_every": 1, "thermo_every": 0.5}
-  })");
-}
 
 inline std::string write_json_file(const std::string& dir, const std::string& name, const nlohmann::json& content) {
   std::filesystem::create_directories(dir);

@@ -1,8 +1,24 @@
 #pragma once
-// Tiny versions of the chapter's scenes, seconds each, for the scene tests.
+// Tiny versions of the chapter's scenes, seconds each (quick_silo about one), for the scene, campaign
+// and program tests.
 #include <nlohmann/json.hpp>
 
 namespace sfrdem::testing {
+
+// 150 particles between walls at +-5 d: packing, drain and measurement in well under a second.
+inline nlohmann::json quick_silo() {
+  return nlohmann::json::parse(R"({
+    "scenario": "silo",
+    "time": {"dt": 2e-4},
+    "geometry": {"half_width": 5, "depth": 3, "orifice_half_width": 1.5},
+    "particles": {"count": 150},
+    "packing": {"method": "generate", "generate": {"fraction": 0.34}, "settle_ke": 1e-4},
+    "drain": {"duration": 3},
+    "measure": {"window_start": 1, "window_end": 3, "blocks": 2, "snapshot_every": 0.5,
+                "heights": [1.5, 3], "width_heights": [1, 2, 3], "write_snapshots": false},
+    "output": {"checkpoint_every": 1, "thermo_every": 0.5}
+  })");
+}
 
 inline nlohmann::json tiny_silo() {
   return nlohmann::json::parse(R"({

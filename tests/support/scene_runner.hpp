@@ -2,6 +2,7 @@
 // Runs a scene from JSON in-process into a fresh folder, as `sfrdem run` does.
 #include "io/results_folder.hpp"
 #include "scenarios/scenario.hpp"
+#include "text_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -39,13 +40,6 @@ inline SceneOutcome run_scene(const nlohmann::json& input, const std::string& di
   manifest.set_status("finished");  // as `sfrdem run` does (which also records the run's metrics)
   manifest.write();
   return {dir, manifest.data()};
-}
-
-inline std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Rows of a CSV file (header skipped), as numbers.

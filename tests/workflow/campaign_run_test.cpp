@@ -61,9 +61,12 @@ TEST(CampaignEndToEnd, RunsIsInterruptedResumesAndAggregates) {
   dry_run.push_back("--dry-run");
   const auto plan = run_sfrdem(dry_run);
   EXPECT_EQ(plan.exit_code, 0) << plan.output;
-  EXPECT_NE(plan.output.find("to resume ("), std::string::npos) << plan.output;
-  EXPECT_NE(plan.output.find(fmt::format("  {:.3g}  ", std::max(estimate - done, 0.0))), std::string::npos)
-      << "left: " << estimate << " - " << done << " in\n" << plan.output;
+  const auto row = plan.output.find("\n  long ");
+  ASSERT_NE(row, std::string::npos) << plan.output;
+  const std::string long_row = plan.output.substr(row + 1, plan.output.find('\n', row + 1) - row - 1);
+  EXPECT_NE(long_row.find("to resume ("), std::string::npos) << long_row;
+  EXPECT_NE(long_row.find(fmt::format("  {:.3g}  ", std::max(estimate - done, 0.0))), std::string::npos)
+      << "left: " << estimate << " - " << done << " in\n" << long_row;
 
   const std::string short_before = read_text(out + "/cases/short/manifest.json");
   const auto short_time = fs::last_write_time(out + "/cases/short/manifest.json");

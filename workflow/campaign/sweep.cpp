@@ -94,14 +94,15 @@ void refuse_another_campaign(const CampaignLayout& layout, const Campaign& campa
 }
 
 // After Slurm tasks (or a sweep killed outright) the campaign manifest still says what the sweep
-// last saw; the report brings it up to date from the case folders it has just read.
-void update_campaign_manifest(const Campaign& campaign, const CampaignLayout& layout) {
+// last saw; the report brings it up to date from the states of the case folders.
+void update_campaign_manifest(const Campaign& campaign, const CampaignLayout& layout,
+                              const std::vector<CaseStatus>& statuses) {
   if (!fs::exists(layout.manifest_file())) return;
   json manifest = io::read_json_file(layout.manifest_file());
   if (!manifest.contains("cases") || manifest["cases"].size() != campaign.cases.size()) return;
   bool all_finished = true;
   for (std::size_t k = 0; k < campaign.cases.size(); ++k) {
-    const CaseStatus s = read_case_status(layout, campaign.cases[k]);
+    const CaseStatus& s = statuses[k];
     const std::string status = s.state == CaseState::finished    ? "finished"
                                : s.state == CaseState::failed    ? s.detail
                                : s.state == CaseState::resumable ? "interrupted"
@@ -115,10 +116,10 @@ void update_campaign_manifest(const Campaign& campaign, const CampaignLayout& la
 }
 
 // --report-only: campaign.json and report.md from the cases as they are.
-int report_only(const Campaign& campaign, const CampaignLayout& layout) {
+int report_only(const Campaign& campaign, const CampaignLayout& layout, const std::vector<CaseStatus>& statuses) {
   if (!fs::exists(layout.root)) throw io::ConfigError(layout.root, "", "holds no campaign to report on");
   const json results = write_campaign_report(campaign, layout);
-  update_campaign_manifest(campaign, layout);
+  update_campaign_manifest(campaign, layout, statuses);
   std::size_t finished = 0;
   for (const auto& c : results["cases"]) finished += c["status"] == "finished" ? 1 : 0;
   std::cout << "campaign report of " << finished << " finished case" << (finished == 1 ? "" : "s") << " of "
@@ -178,12 +179,12 @@ int run_campaign(const CampaignSpec& spec, const SweepOptions& o) {
     if (s.state == CaseState::resumable && s.particle_steps_done > 0 && c.particle_steps > 0)
       states.back() += fmt::format(" ({:.0f} % done)", std::min(99.0, 100.0 * s.particle_steps_done / c.particle_steps));
     to_run.push_back(initial_status(s, o.retry_failed) == "pending");
-    done.push_back(s.state == CaseState::resumable ? s.particle_steps_done : 0.0);
+    done.push_back(s.particle_steps_done);
   }
   const int jobs = jobs_for(o, cores, static_cast<int>(std::count(to_run.begin(), to_run.end(), true)));
   const int threads = o.threads > 0 ? o.threads : std::max(1, cores / jobs);
 
-  if (o.report_only) return report_only(campaign, layout);
+  if (o.report_only) return report_only(campaign, layout, statuses);
 
   const Throughput throughput = throughput_for(o, campaign, layout, threads);
   const CostEstimate cost = estimate_cost(campaign, to_run, throughput, o.slurm_dir.empty() ? jobs : 1 << 20, done);
