@@ -82,7 +82,6 @@ const std::map<std::string, std::string> kMayNameAScene = {
     {"app/sfr_command.cpp", "the SFR's own geometries (sfrdem sfr couette | silo), not scenes"},
     {"app/sfr_output.cpp", "the SFR's own geometries, as above"},
     {"scenarios/scenario.hpp", "a comment's example of a scene name"},
-    {"workflow/campaign/throughput_calibration.cpp", "measures the engine's speed on a box scene of its own"},
 };
 
 TEST(Layers, NoCodeOutsideASceneFolderNamesAScene) {

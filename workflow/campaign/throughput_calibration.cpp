@@ -1,6 +1,8 @@
 #include "workflow/campaign/throughput_calibration.hpp"
 
+#include "io/engine_config.hpp"
 #include "io/results_folder.hpp"
+#include "io/schema.hpp"
 #include "scenarios/scene_builder.hpp"
 
 #include <fmt/format.h>
@@ -16,19 +18,22 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 Throughput calibrate_throughput(const json& scene, int threads, double seconds) {
-  json box = {{"scenario", "box"},
-              {"box", {{"lo", {0, 0, 0}}, {"hi", {16, 16, 40}}, {"periodic", {true, true, false}}}},
-              {"particles",
-               {{"source", "lattice"},
-                {"lattice", {{"lo", {0, 0, 0}}, {"hi", {16, 16, 12}}, {"spacing", 1.0}, {"speed", 0.05}}}}},
-              {"run", {{"steps", 0}}}};
+  // Read with the engine's keys alone, not as a box scene: no code outside a scene's folder names a
+  // scene (docs/architecture.md), and the calibration needs nothing a scene adds.
+  io::Schema schema = io::engine_schema();
+  schema.include(scenarios::particle_source_schema());
+  schema.object_list("walls", io::wall_variants(), "the floor");
+  json input = {{"particles",
+                 {{"source", "lattice"},
+                  {"lattice", {{"lo", {0, 0, 0}}, {"hi", {16, 16, 12}}, {"spacing", 1.0}, {"speed", 0.05}}}}}};
   for (const char* section : {"contact", "time", "neighbor", "parallel"})
-    if (scene.contains(section)) box[section] = scene[section];
+    if (scene.contains(section)) input[section] = scene[section];
   const double mu = scene.contains("contact") ? scene["contact"].value("mu", 0.5) : 0.5;
-  box["walls"] = json::array({{{"type", "plane"}, {"point", {0, 0, 0}}, {"normal", {0, 0, 1}}, {"mu", mu}}});
-  const scenarios::LoadedScene loaded = scenarios::load_scene(box, "<throughput calibration>");
-  auto sim = scenarios::make_simulation(loaded.config, threads);
-  scenarios::add_particles(loaded.config, *sim);
+  input["walls"] = json::array({{{"type", "plane"}, {"point", {0, 0, 0}}, {"normal", {0, 0, 1}}, {"mu", mu}}});
+  const std::string name = "<throughput calibration>";
+  const io::Config config(schema.resolve(input, name), name);
+  auto sim = scenarios::make_simulation(config, threads);
+  scenarios::add_particles(config, *sim);
   sim->boundaries().set_periodic_box(Vec3(0, 0, 0), Vec3(16, 16, 40), {true, true, false});
   sim->initialise();
   for (int k = 0; k < 100; ++k) sim->step();  // first lists, first contacts
@@ -41,9 +46,9 @@ Throughput calibrate_throughput(const json& scene, int threads, double seconds) 
     elapsed = std::chrono::duration<double>(clock::now() - start).count();
   }
   const double rate = static_cast<double>(sim->statistics().particle_steps - steps0) / elapsed;
-  const std::string law = loaded.config.text("contact.law");
+  const std::string law = config.text("contact.law");
   return {rate, fmt::format("calibrated: {:.1f} s of a box of {} touching spheres ({} law, dt = {} tau) on {} thread{}",
-                            elapsed, sim->particles().size(), law, loaded.config.number("time.dt"), threads,
+                            elapsed, sim->particles().size(), law, config.number("time.dt"), threads,
                             threads == 1 ? "" : "s")};
 }
 
