@@ -88,6 +88,12 @@ foreach(preset ${SFRDEM_PRESETS})
   install(FILES ${preset} DESTINATION ${CMAKE_INSTALL_DATADIR}/sfrdem/${folder})
 endforeach()
 install(DIRECTORY python/sfrdem DESTINATION ${CMAKE_INSTALL_DATADIR}/sfrdem/python PATTERN __pycache__ EXCLUDE)
+# The plot scripts import the package (sfrdem.plotting): the program puts share/sfrdem/python, the
+# package's copy beside the scripts, on their PYTHONPATH, in the build folder as under the prefix.
+file(GLOB SFRDEM_PYTHON_MODULES RELATIVE ${CMAKE_SOURCE_DIR}/python CONFIGURE_DEPENDS python/sfrdem/*.py)
+foreach(module ${SFRDEM_PYTHON_MODULES})
+  configure_file(python/${module} ${CMAKE_BINARY_DIR}/share/sfrdem/python/${module} COPYONLY)
+endforeach()
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 

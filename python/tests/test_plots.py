@@ -1,6 +1,7 @@
 """The plot scripts on what the real program writes: a silo run, a Couette run and a Couette friction
-campaign, each run with its plots (the scripts found beside the program, as a user's are), must leave
-every figure its report embeds, as a real PNG, and no plots.log (which only a failed script leaves).
+campaign, each run with its plots (the scripts and the package's sfrdem.plotting found beside the
+program, as a user's are), must leave every figure its report embeds, as a real PNG, and no
+plots.log (which only a failed script leaves).
 
     SFRDEM_BINARY=build/sfrdem /usr/bin/python3 -m unittest discover -s python/tests -t python
 
@@ -24,7 +25,10 @@ HAS_MATPLOTLIB = importlib.util.find_spec("matplotlib") is not None
 
 def sfrdem_with_plots(folder: Path, *arguments: str) -> str:
     """Run the program in `folder` with its plots; its output, or the test fails with it."""
-    environment = {key: value for key, value in os.environ.items() if key != "SFRDEM_SCRIPTS"}
+    environment = {key: value for key, value in os.environ.items() if key not in ("SFRDEM_SCRIPTS", "PYTHONPATH")}
+    # No user site-packages (where tools/setup.sh points at the sources): the scripts must find the
+    # package where the program puts it, its copy beside them.
+    environment["PYTHONNOUSERSITE"] = "1"
     done = subprocess.run([BINARY, *arguments], cwd=folder, env=environment, capture_output=True, text=True,
                           timeout=300)
     if done.returncode != 0:

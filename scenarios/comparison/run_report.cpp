@@ -64,7 +64,13 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
   std::vector<std::string> words{python, path};
   words.insert(words.end(), arguments.begin(), arguments.end());
   words.push_back(folder);
-  std::string command;
+  // The scripts import the Python package (sfrdem.plotting) from its copy beside them
+  // (share/sfrdem/python), ahead of any other on the user's path.
+  fs::path scripts = scripts_dir();
+  if (!scripts.has_filename()) scripts = scripts.parent_path();  // given with a trailing slash
+  std::string command = "PYTHONPATH=" + shell_quoted((scripts.parent_path() / "python").string());
+  if (const char* path = std::getenv("PYTHONPATH"); path && *path) command.append(":").append(shell_quoted(path));
+  command.append(" ");
   for (const auto& w : words) command.append(shell_quoted(w)).append(" ");
   command.append("> ").append(shell_quoted(log)).append(" 2>&1");
   const int status = std::system(command.c_str());

@@ -20,9 +20,11 @@ void write_run_report(const std::string& dir, const std::string& scene, const st
 // "couette/plot_couette.py") with `arguments` and then the `folder` it plots, each passed as it is
 // (no shell reads them). Returns false, with a warning, when it cannot: plots are a convenience,
 // never a reason to fail a run. A script that fails leaves what it printed in folder/plots.log, and
-// the warning gives its last line (most often the reason: "No module named 'matplotlib'").
+// the warning gives its last line (most often the reason: "No module named 'matplotlib'"). The script
+// finds the Python package (sfrdem.plotting) in share/sfrdem/python beside scripts_dir().
 bool run_plot_script(const std::string& script, const std::vector<std::string>& arguments, const std::string& folder);
-// The folder of the plot scripts (the sources' scenarios/*/*.py).
+// The folder of the plot scripts (share/sfrdem/scripts under the prefix or beside the program, or
+// SFRDEM_SCRIPTS).
 std::string scripts_dir();
 
 // One-line verdicts: "agrees" within two combined standard errors, else by how much and how many.

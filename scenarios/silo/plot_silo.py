@@ -14,12 +14,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from plot_files import label, number, read_table, save, save_figure  # noqa: E402
+from sfrdem.plotting import label, number, read_rows, save, save_figure  # noqa: E402
 
 
 def run(folder):
-    rows = read_table(os.path.join(folder, "comparison_profiles.csv"))
+    rows = read_rows(os.path.join(folder, "comparison_profiles.csv"))
     comparison = json.load(open(os.path.join(folder, "comparison.json")))["comparison"]
     heights = sorted({x["z"] for x in rows})
     fig, ax = plt.subplots(figsize=(6, 4.2))

@@ -15,8 +15,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from plot_files import save_figure  # noqa: E402
+from sfrdem.plotting import save_figure  # noqa: E402
 
 folder = sys.argv[1]
 study = json.load(open(os.path.join(folder, "speed_accuracy.json")))

@@ -12,8 +12,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from plot_files import save_figure  # noqa: E402
+from sfrdem.plotting import save_figure  # noqa: E402
 
 folder = sys.argv[1]
 rows = list(csv.DictReader(open(os.path.join(folder, "stability.csv"))))
