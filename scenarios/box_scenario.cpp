@@ -1,15 +1,19 @@
-// The generic scene: a box with optional walls and periodic axes, gravity, one contact law, particles
-// from a lattice or a LAMMPS file, run for a number of steps. It also reproduces LAMMPS's chute
-// benchmark (bench/in.chute) from that benchmark's data file.
+// The generic scene: a box with optional walls (planes with holes, cylinders, any of them moving) and
+// periodic axes, gravity, one contact law, particles from a lattice or a LAMMPS file, run for a number
+// of steps or of tau, with checkpoints, --resume and --stop-at as every scene. It reproduces LAMMPS's
+// chute benchmark (bench/in.chute) from that benchmark's data file, and a rotating drum from JSON alone
+// (examples/drum-small.json).
 #include "engine/simulation.hpp"
 #include "io/atomic_file.hpp"
 #include "io/engine_config.hpp"
 #include "io/growing_csv.hpp"
 #include "io/lammps_files.hpp"
-#include "scenarios/progress.hpp"
+#include "scenarios/run/interrupt.hpp"
 #include "scenarios/run/run_cost.hpp"
+#include "scenarios/run/scene_run.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/scene_builder.hpp"
+#include "scenarios/state_fields.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -30,10 +34,24 @@ io::Schema box_schema() {
   s.vector3("box.lo", std::array<double, 3>{0, 0, 0}, "d", "lower corner of the box (periodic axes wrap here)");
   s.vector3("box.hi", std::array<double, 3>{10, 10, 10}, "d", "upper corner of the box");
   s.flags3("box.periodic", {false, false, false}, "periodic axes x, y, z");
-  s.integer("run.steps", 1000, Range::at_least(0), "number of time steps");
+  s.nullable_number("run.steps", "", Range::non_negative(), "number of time steps (or give run.duration; neither: 1000)");
+  s.nullable_number("run.duration", "tau", Range::non_negative(), "simulated time to run, instead of run.steps");
+  s.number("output.checkpoint_every", 20.0, "tau", Range::non_negative(),
+           "checkpoints (also written on SIGINT/SIGTERM, and at the end); 0: only then");
   s.integer("output.thermo_every", 100, Range::at_least(1), "steps between rows of thermo.csv");
   s.integer("output.dump_every", 0, Range::at_least(0), "steps between LAMMPS text dumps in dump/ (0: none)");
   return s;
+}
+
+// The run's length in steps: run.steps, or run.duration in whole steps, or 1,000 when neither is given.
+std::uint64_t run_steps(const io::Config& config) {
+  const bool by_steps = !config.is_null("run.steps"), by_time = !config.is_null("run.duration");
+  if (by_steps && by_time) config.error("run.duration", "give run.steps or run.duration, not both");
+  if (by_time) return static_cast<std::uint64_t>(std::llround(config.number("run.duration") / config.number("time.dt")));
+  if (!by_steps) return 1000;
+  const double steps = config.number("run.steps");
+  if (steps != std::floor(steps) || !(steps < 1e15)) config.error("run.steps", "must be a whole number of steps below 1e15");
+  return static_cast<std::uint64_t>(steps);
 }
 
 class BoxScenario : public Scenario {
@@ -43,6 +61,7 @@ class BoxScenario : public Scenario {
     const Vec3 lo = config.vector3("box.lo"), hi = config.vector3("box.hi");
     for (int a = 0; a < 3; ++a)
       if (!(hi[a] > lo[a])) config.error("box.hi", "must exceed box.lo on every axis");
+    run_steps(config);
     // The whole scene is built once here, so that everything its particles and walls can get wrong
     // is found before a results folder exists (the run builds it again with its own thread count).
     build(1);
@@ -51,56 +70,73 @@ class BoxScenario : public Scenario {
   void run(const RunOptions& options, io::Manifest& manifest) override {
     namespace fs = std::filesystem;
     auto simulation = build(options.threads);
+    Simulation& sim = *simulation;
     const auto periodic = config_.flags3("box.periodic");
     const Vec3 lo = config_.vector3("box.lo"), hi = config_.vector3("box.hi");
-    spdlog::info("box: {} particles, {} walls, {} law, dt = {} tau; {}", simulation->particles().size(),
-                 simulation->walls().size(), law_name(simulation->settings().law), simulation->dt(),
-                 describe_time_step(simulation->time_step_context()));
-
-    const auto steps = static_cast<std::uint64_t>(config_.integer("run.steps"));
+    const std::uint64_t steps = run_steps(config_);
     const auto thermo_every = static_cast<std::uint64_t>(config_.integer("output.thermo_every"));
     const auto dump_every = static_cast<std::uint64_t>(config_.integer("output.dump_every"));
     const fs::path out(options.output_dir);
     if (dump_every) fs::create_directories(out / "dump");
-    io::GrowingCsv thermo({"step", "time", "kinetic_energy", "touching_pairs", "wall_contacts", "rebuilds", "max_overlap"});
-    thermo.open((out / "thermo.csv").string());
     auto record = [&] {
-      const auto& s = simulation->statistics();
-      thermo.add_row({static_cast<double>(simulation->step_count()), simulation->time(), simulation->kinetic_energy(),
-                      static_cast<double>(s.touching_pairs), static_cast<double>(s.wall_contacts),
-                      static_cast<double>(s.rebuilds), simulation->last_health().max_overlap_fraction});
+      const auto& s = sim.statistics();
+      thermo_.add_row({static_cast<double>(sim.step_count()), sim.time(), sim.kinetic_energy(),
+                       static_cast<double>(s.touching_pairs), static_cast<double>(s.wall_contacts),
+                       static_cast<double>(s.rebuilds), sim.last_health().max_overlap_fraction});
     };
     auto dump = [&] {
-      const auto name = (out / "dump" / fmt::format("dump.{:09d}.lammpstrj", simulation->step_count())).string();
+      const auto name = (out / "dump" / fmt::format("dump.{:09d}.lammpstrj", sim.step_count())).string();
       io::write_atomically(name, [&](std::ostream& o) {
-        io::write_lammps_dump(o, {static_cast<long long>(simulation->step_count()), lo, hi, periodic},
-                              simulation->particles());
+        io::write_lammps_dump(o, {static_cast<long long>(sim.step_count()), lo, hi, periodic}, sim.particles());
       });
     };
-    record();
-    if (dump_every) dump();
-    Progress progress("box", static_cast<double>(steps) * simulation->dt());
-    // run() to the next record, dump or progress report: faster than step by step.
-    constexpr std::uint64_t kProgressSteps = 100;
-    for (std::uint64_t k = 0; k < steps;) {
-      std::uint64_t next = std::min({steps, k + kProgressSteps, (k / thermo_every + 1) * thermo_every});
-      if (dump_every) next = std::min(next, (k / dump_every + 1) * dump_every);
-      simulation->run(next - k);
-      k = next;
-      if (k % thermo_every == 0 || k == steps) record();
-      if (dump_every && (k % dump_every == 0)) dump();
-      progress.update(simulation->time(), simulation->statistics().particle_steps);
+    // Everything the box does between steps happens at multiples of its intervals in steps, so its
+    // only state is the thermo table.
+    auto save = [this](std::ostream& o) {
+      SceneFieldsOut fields{o};
+      fields.object(thermo_.table());
+    };
+    InterruptGuard guard;
+    SceneRun run(sim, options.output_dir, config_.json(), config_.number("output.checkpoint_every"), save, options.stop_at);
+    run.after_each_checkpoint(progress_recorder(sim, manifest, "box"));
+    if (options.resume) {
+      SceneRun::restore(options.output_dir, sim, [this](std::istream& in) {
+        SceneFieldsIn fields(in, "checkpoint (box)");
+        fields.object(thermo_.table());
+      }, config_.json());
+      spdlog::info("box: resumed at step {} (t = {:.3f} tau)", sim.step_count(), sim.time());
     }
-    progress.finish(simulation->time(), simulation->statistics().particle_steps);
+    thermo_.open((out / "thermo.csv").string());
+    spdlog::info("box: {} particles, {} walls, {} law, dt = {} tau; {}", sim.particles().size(), sim.walls().size(),
+                 law_name(sim.settings().law), sim.dt(), describe_time_step(sim.time_step_context()));
+    if (sim.step_count() == 0) {
+      record();
+      if (dump_every) dump();
+    }
+    // The steps up to the next thermo row or dump run as one Simulation::run(), which gives the same
+    // bits as stepping one by one, faster.
+    auto next_due = [&] {
+      const std::uint64_t k = sim.step_count();
+      std::uint64_t next = std::min(steps, (k / thermo_every + 1) * thermo_every);
+      if (dump_every) next = std::min(next, (k / dump_every + 1) * dump_every);
+      return std::max<std::uint64_t>(next, k + 1) - k;
+    };
+    run.advance("box", static_cast<double>(steps) * sim.dt(), [&] {
+      const std::uint64_t k = sim.step_count();
+      if (k % thermo_every == 0 || k == steps) record();
+      if (dump_every && k % dump_every == 0) dump();
+    }, {}, next_due);
+    run.checkpoint();
 
-    const auto& s = simulation->statistics();
-    const double n = static_cast<double>(simulation->particles().size());
-    manifest.data()["results"] = {{"particles", simulation->particles().size()},
-                                  {"simulated_tau", simulation->time()},
-                                  {"final_kinetic_energy", simulation->kinetic_energy()},
-                                  {"cost", run_cost(*simulation, options.threads)}};
-    spdlog::info("box: {} steps, {:.2f} M particle-steps/s, {} rebuilds, {:.2f} contacts per particle",
-                 s.steps, s.particle_steps_per_second() / 1e6, s.rebuilds, n > 0 ? 2.0 * s.touching_pairs / n : 0.0);
+    const auto& s = sim.statistics();
+    const double n = static_cast<double>(sim.particles().size());
+    manifest.data()["results"] = {{"particles", sim.particles().size()},
+                                  {"steps", sim.step_count()},
+                                  {"simulated_tau", sim.time()},
+                                  {"final_kinetic_energy", sim.kinetic_energy()},
+                                  {"cost", run_cost(sim, options.threads)}};
+    spdlog::info("box: {} steps, {:.2f} M particle-steps/s, {} rebuilds, {:.2f} contacts per particle", s.steps,
+                 s.particle_steps_per_second() / 1e6, s.rebuilds, n > 0 ? 2.0 * s.touching_pairs / n : 0.0);
   }
 
  private:
@@ -118,6 +154,7 @@ class BoxScenario : public Scenario {
   }
 
   io::Config config_;
+  io::GrowingCsv thermo_{{"step", "time", "kinetic_energy", "touching_pairs", "wall_contacts", "rebuilds", "max_overlap"}};
 };
 
 const ScenarioRegistration registration{{
@@ -137,7 +174,7 @@ const ScenarioRegistration registration{{
         add_particles(config, probe);
         n = static_cast<double>(probe.particles().size());
       }
-      return n * static_cast<double>(config.integer("run.steps"));
+      return n * static_cast<double>(run_steps(config));
     },
     {},
 }};

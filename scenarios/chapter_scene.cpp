@@ -167,16 +167,7 @@ void ChapterScene::run(const RunOptions& options, io::Manifest& manifest) {
   SceneRun run(sim, output_dir_, config_.json(), config_.number("output.checkpoint_every"),
                [this](std::ostream& out) { save_state(out); },
                options.stop_at);
-  run.after_each_checkpoint([&] {
-    // A convenience for plans: a manifest that cannot be written now must not fail a run whose
-    // checkpoint was (the manifest is written again at the end, where a failure does count).
-    try {
-      manifest.data()["progress"] = run_progress(sim);
-      manifest.write();
-    } catch (const std::exception& e) {
-      spdlog::warn("{}: the checkpoint's progress is not in manifest.json: {}", name_, e.what());
-    }
-  });
+  run.after_each_checkpoint(progress_recorder(sim, manifest, name_));
   if (options.resume) {
     SceneRun::restore(output_dir_, sim, [this](std::istream& in) { load_state(in); }, config_.json());
     spdlog::info("{}: resumed at t = {:.3f} tau (phase {})", name_, sim.time(), phase_);

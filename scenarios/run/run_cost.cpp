@@ -2,6 +2,8 @@
 
 #include "engine/parallel.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 
 namespace sfrdem::scenarios {
@@ -28,6 +30,17 @@ nlohmann::json run_cost(const Simulation& simulation, int threads) {
 
 nlohmann::json run_progress(const Simulation& simulation) {
   return {{"simulated_tau", simulation.time()}, {"particle_steps", simulation.statistics().particle_steps}};
+}
+
+std::function<void()> progress_recorder(const Simulation& simulation, io::Manifest& manifest, std::string scene) {
+  return [&simulation, &manifest, scene = std::move(scene)] {
+    try {
+      manifest.data()["progress"] = run_progress(simulation);
+      manifest.write();
+    } catch (const std::exception& e) {
+      spdlog::warn("{}: the checkpoint's progress is not in manifest.json: {}", scene, e.what());
+    }
+  };
 }
 
 }  // namespace sfrdem::scenarios

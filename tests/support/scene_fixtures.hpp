@@ -49,6 +49,26 @@ inline nlohmann::json tiny_couette() {
   })");
 }
 
+// A rotating drum from the box scene alone (examples/drum-small.json, shorter): a cylinder of radius
+// 10 d about the periodic y axis, turning at 0.05/tau (Froude number omega^2 R / g = 0.025, the
+// rolling regime), 605 spheres dropped from a lattice; a dump every 5000 steps (4.6 tau).
+inline nlohmann::json small_drum(double wall_friction, double duration) {
+  nlohmann::json drum = nlohmann::json::parse(R"({
+    "scenario": "box",
+    "box": {"lo": [-11, 0, -11], "hi": [11, 6, 11], "periodic": [false, true, false]},
+    "walls": [{"type": "cylinder", "name": "drum", "axis_point": [0, 0, 0], "axis": [0, 1, 0], "radius": 10,
+               "side": "inside", "angular_velocity": [0, 0.05, 0]}],
+    "particles": {"source": "lattice",
+                  "lattice": {"lo": [-6.5, 0, -6.5], "hi": [6.5, 6, 6.5], "spacing": 1.1, "jitter": 0.02, "speed": 0.05}},
+    "contact": {"law": "hertz", "mu": 0.5},
+    "time": {"dt": 9.24e-4},
+    "output": {"thermo_every": 1000, "dump_every": 5000, "checkpoint_every": 5}
+  })");
+  drum["walls"][0]["mu"] = wall_friction;
+  drum["run"]["duration"] = duration;
+  return drum;
+}
+
 // `scene` (tiny_silo or tiny_couette) cut to a window of one pair of frames at its end, from `start`
 // to `start` + 0.5 tau, with no checkpoints: too short for the blocked jackknife to give an error.
 inline nlohmann::json with_one_frame_pair_window(nlohmann::json scene, double start) {
