@@ -18,6 +18,6 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer tests (build-sanitize/)"
 # covered here). The fuzz harness runs a quarter of its inputs here, each under both sanitizers.
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DSFRDEM_SANITIZE=ON -DSFRDEM_BUILD_BENCH=OFF > /dev/null
 cmake --build build-sanitize -j "$jobs"
-GTEST_FILTER="-TinySilo.*:TinyCouette.*:Restart.*:KillResume.*:*EndToEnd*" SFRDEM_FUZZ_INPUTS=300 \
+GTEST_FILTER="-TinySilo.*:TinyCouette.*:Restart.*:KillResume.*:*EndToEnd*:BoxScene.ARotatingDrum*" SFRDEM_FUZZ_INPUTS=300 \
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j "$jobs" --timeout 1500
