@@ -54,6 +54,8 @@ io::Schema particle_source_schema() {
            "random displacement of each site, at most this in each direction");
   s.number("particles.lattice.speed", 0.0, "d/tau", Range::non_negative(),
            "random initial velocity components, uniform in [-speed, speed]");
+  s.integer("particles.lattice.frozen_layers", 0, Range::at_least(0),
+            "the lowest layers of sites (along z) hold frozen particles, at rest: a rough base such as a chute's");
   s.number("particles.diameter", 1.0, "d", Range::positive(), "lattice particles: diameter");
   s.number("particles.density", 6.0 / M_PI, "m/d^3", Range::positive(),
            "lattice particles: solid density (6/pi gives m = 1 for d = 1)");
@@ -76,6 +78,7 @@ void add_particles(const io::Config& config, Simulation& simulation) {
     const double d = config.number("particles.diameter");
     const double jitter = config.number("particles.lattice.jitter");
     const double speed = config.number("particles.lattice.speed");
+    const auto frozen_layers = static_cast<std::uint64_t>(config.integer("particles.lattice.frozen_layers"));
     if (a < d + 2.0 * jitter)
       config.error("particles.lattice.spacing", "must be at least diameter + 2 jitter so that no particles overlap");
     // Sites per axis, counted before anything is allocated; the loops count in integers, so that a
@@ -105,6 +108,10 @@ void add_particles(const io::Config& config, Simulation& simulation) {
             for (int k = 0; k < 3; ++k) p.x[k] += random.uniform(-jitter, jitter);
           if (speed > 0)
             for (int k = 0; k < 3; ++k) p.v[k] = random.uniform(-speed, speed);
+          if (iz < frozen_layers) {  // drawn as the others, so the mobile sites do not depend on it
+            p.group = Group::frozen;
+            p.v.setZero();
+          }
           p.radius = 0.5 * d;
           p.mass = mass;
           store.add(p);

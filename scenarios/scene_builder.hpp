@@ -17,7 +17,8 @@ CollisionScales pair_collision_scales(const io::Config& config);
 // beyond the failure line unless time.allow_unstable_dt. Scenes call it while validating their input.
 void check_time_step(const io::Config& config);
 
-// Keys particles.* : source (lattice | lammps_data | lammps_dump), file, frozen_types, lattice.*.
+// Keys particles.* : source (lattice | lammps_data | lammps_dump), file, frozen_types, lattice.* (its
+// lowest frozen_layers frozen).
 io::Schema particle_source_schema();
 // Adds the particles the configuration describes. Paths are relative to the JSON file's folder.
 void add_particles(const io::Config& config, Simulation& simulation);

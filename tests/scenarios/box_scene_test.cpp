@@ -1,5 +1,6 @@
 // The box scene as a general scene: a rotating drum from JSON alone turns its bed as the physics
-// says, and a box run stopped and resumed ends as if it had never stopped.
+// says, a chute's frozen lattice base holds while the bed above it runs down the slope, and a box
+// run stopped and resumed ends as if it had never stopped.
 #include "scene_fixtures.hpp"
 #include "scene_runner.hpp"
 
@@ -10,6 +11,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -72,6 +74,52 @@ TEST(BoxScene, ARotatingDrumTiltsItsBedToTheAngleOfReposeAndAFrictionlessOneCann
   EXPECT_LT(rough_tilt, 32.0);
   EXPECT_LT(std::fabs(smooth_tilt), 3.0);
   EXPECT_EQ(rough.manifest["results"]["particles"], 605);
+}
+
+// A chute from JSON alone (examples/chute-small.json, smaller): the lattice's lowest layer is frozen
+// as a rough base, gravity tilted by 26 degrees along +x. Over 0.3 tau the frozen sites keep their
+// positions to the bit while the rest falls onto them and gains down-slope velocity: every mobile
+// particle is pulled by g sin 26 along +x, and nothing pushes back along x but contacts.
+TEST(BoxScene, AChutesFrozenLatticeBaseHoldsWhileTheBedRunsDownTheSlope) {
+  const nlohmann::json chute = nlohmann::json::parse(R"({
+    "scenario": "box",
+    "box": {"lo": [0, 0, 0], "hi": [8, 6, 12], "periodic": [true, true, false]},
+    "particles": {"source": "lattice",
+                  "lattice": {"lo": [0, 0, 0], "hi": [8, 6, 5], "spacing": 1.2, "jitter": 0.1, "speed": 0.05,
+                              "frozen_layers": 1}},
+    "contact": {"law": "hooke", "kn": 2e5, "gamma_n": 50, "mu": 0.5},
+    "gravity": [0.4384, 0, -0.8988],
+    "time": {"dt": 1e-4},
+    "run": {"steps": 3000},
+    "output": {"thermo_every": 1000, "dump_every": 3000}
+  })");
+  const auto run = run_scene(chute, fresh_folder("chute"));
+  const auto files = dumps_of(run.dir);
+  ASSERT_EQ(files.size(), 2u);
+  const auto first = io::read_lammps_dump(files.front()), last = io::read_lammps_dump(files.back());
+  std::map<std::uint64_t, ParticleState> start;
+  for (const auto& p : first.particles) start[p.id] = p;
+  std::size_t frozen = 0, mobile = 0;
+  double sum_vx = 0.0;
+  for (const auto& p : last.particles) {
+    const ParticleState& p0 = start.at(p.id);
+    if (p0.x.z() < 1.0) {  // the lowest layer: sites at z = 0.5 +- 0.1
+      ++frozen;
+      EXPECT_EQ(p.x, p0.x) << "frozen particle " << p.id << " moved";
+      EXPECT_EQ(p.v, Vec3::Zero());
+    } else {
+      ++mobile;
+      sum_vx += p.v.x();
+    }
+  }
+  EXPECT_EQ(frozen, 6u * 5u);  // (8 - 1) / 1.2 + 1 = 6 sites along x, 5 along y
+  EXPECT_EQ(mobile, 3 * frozen);  // four layers up to z = 5
+  // g sin 26 t = 0.132 d/tau after 0.3 tau, less what the contacts take (the lattice's gaps of 0.2 d
+  // close within about 0.2 tau, so most of that time is free fall: measured 0.126); the initial
+  // velocities average to zero within 0.05 / sqrt(3 mobile) = 0.003 d/tau.
+  const double mean_vx = sum_vx / static_cast<double>(mobile);
+  EXPECT_GT(mean_vx, 0.5 * 0.4384 * 0.3) << "mean v_x " << mean_vx;
+  EXPECT_LT(mean_vx, 0.4384 * 0.3 + 0.01) << "mean v_x " << mean_vx;
 }
 
 TEST(BoxScene, StoppedAndResumedEndsAsIfNeverStopped) {
