@@ -119,7 +119,7 @@ class BoxScenario : public Scenario {
       const std::uint64_t k = sim.step_count();
       std::uint64_t next = std::min(steps, (k / thermo_every + 1) * thermo_every);
       if (dump_every) next = std::min(next, (k / dump_every + 1) * dump_every);
-      return std::max<std::uint64_t>(next, k + 1) - k;
+      return next - k;  // at least 1: advance() steps only while k < steps
     };
     run.advance("box", static_cast<double>(steps) * sim.dt(), [&] {
       const std::uint64_t k = sim.step_count();

@@ -32,8 +32,7 @@ std::vector<std::string> dumps_of(const std::string& dir) {
 // (y) from straight below it, positive towards -x. A bed that keeps its shape and is turned
 // rigidly about the axis by theta has its centre of mass turned by theta, so this is the tilt of its
 // free surface when the bed is a segment with a flat top (the rolling regime).
-double tilt_degrees(const std::string& dump) {
-  const auto frame = io::read_lammps_dump(dump);
+double tilt_degrees(const io::LammpsParticles& frame) {
   double x = 0.0, z = 0.0;
   for (const auto& p : frame.particles) {
     x += p.x.x();
@@ -47,10 +46,8 @@ double mean_tilt_after(const std::string& dir, double after_tau, double dt) {
   int n = 0;
   for (const auto& file : dumps_of(dir)) {
     const auto frame = io::read_lammps_dump(file);
-    const std::string name = fs::path(file).stem().string();  // dump.000005000
-    const double t = std::stod(name.substr(name.find('.') + 1)) * dt;
-    if (t < after_tau) continue;
-    sum += tilt_degrees(file);
+    if (static_cast<double>(frame.timestep) * dt < after_tau) continue;
+    sum += tilt_degrees(frame);
     ++n;
   }
   EXPECT_GE(n, 10);
