@@ -27,6 +27,7 @@ sfrdem_test_folder(io sfrdem_io sfrdem_engine ZLIB::ZLIB)
 sfrdem_test_folder(scenarios sfrdem_scenarios)
 sfrdem_test_folder(workflow sfrdem_workflow sfrdem_scenarios)
 sfrdem_test_folder(crosscheck sfrdem_io sfrdem_engine)
+sfrdem_test_folder(cluster sfrdem_scenarios)  # a real single-node Slurm (needs root)
 sfrdem_test_folder(docs)
 
 # The Python package (python/sfrdem) on synthetic files and on what this build's program writes.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up sfrdem on a fresh Debian 12 machine and runs the small default scene:
-#   1. installs every package the build, tests, benchmarks and plots need (apt; needs root or sudo);
+#   1. installs every package the build, tests, benchmarks and plots need (apt; needs root or sudo;
+#      Slurm and munge for the test that runs a campaign on a single-node cluster of its own);
 #   2. makes the Python package importable (`import sfrdem`), then configures a Release build into
 #      build/ and builds it;
 #   3. runs examples/couette-small.json (a 30 degree wedge of a small shear cell, about a minute on
@@ -22,6 +23,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy
   lammps
+  slurmctld slurmd slurm-client munge
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -62,7 +62,7 @@ TEST(CampaignSlurm, ScriptsPassBashAndNameEveryCase) {
   const auto first_command = sweep.find("\nset -euo pipefail");
   EXPECT_LT(sweep.rfind("#SBATCH"), first_command);
   const std::string submit = read_text(e.dir + "/submit.sh");
-  EXPECT_NE(submit.find("--array=0-1 --dependency=afterok:$first sweep.slurm cases-shared-packing.txt"), std::string::npos)
+  EXPECT_NE(submit.find("--array=0-1 --dependency=afterok:$first --kill-on-invalid-dep=yes sweep.slurm cases-shared-packing.txt"), std::string::npos)
       << submit;
   EXPECT_NE(submit.find("--report-only"), std::string::npos);
 }

@@ -111,7 +111,7 @@ std::string submit_script(const Campaign& campaign, const std::string& root, con
   out += fmt::format("# Submits campaign '{}': the cases that make their own packing as one job array,\n", campaign.spec.name);
   if (second_wave)
     out += "# the cases that start from another's packing as a second array once every task of the first has\n"
-           "# succeeded (--dependency=afterok),\n";
+           "# succeeded (--dependency=afterok; cancelled if one fails),\n";
   out += "# and a last job that gathers campaign.json and report.md once every case has ended.\n";
   out += "set -euo pipefail\n";
   out += fmt::format("cd {}\n", quoted(root));
@@ -120,7 +120,10 @@ std::string submit_script(const Campaign& campaign, const std::string& root, con
   out += "first=$(sbatch --parsable sweep.slurm cases.txt)\nfirst=${first%%;*}\necho \"cases: job array $first\"\n";
   std::string after = "$first";
   if (second_wave) {
-    out += fmt::format("second=$(sbatch --parsable --array=0-{} --dependency=afterok:$first sweep.slurm "
+    // A case of the first array that fails leaves its packing unmade: the second array is then
+    // cancelled (and the report runs), rather than left pending in the queue for ever.
+    out += fmt::format("second=$(sbatch --parsable --array=0-{} --dependency=afterok:$first --kill-on-invalid-dep=yes "
+                       "sweep.slurm "
                        "cases-shared-packing.txt)\nsecond=${{second%%;*}}\n"
                        "echo \"cases on shared packings: job array $second (after $first)\"\n",
                        second_wave - 1);
