@@ -1,8 +1,9 @@
 #pragma once
 // A single-node Slurm cluster of the test's own: munged, slurmctld and slurmd started in a folder of
-// their own (key, sockets, state, spool, logs, pid files), on free ports, with a slurm.conf that the
-// clients find through SLURM_CONF; stopped by their process ids. Nothing of the machine's own
-// /etc/slurm or /etc/munge is read or touched, so it runs beside a real installation too.
+// their own (key, sockets, state, spool, logs, pid files), on free ports, with a slurm.conf (and a
+// cgroup.conf beside it) that the clients find through SLURM_CONF; stopped by their process ids.
+// Nothing of the machine's own /etc/slurm or /etc/munge is read or touched, so it runs beside a real
+// installation too, and in a chroot.
 // Debian's packages slurmctld, slurmd, slurm-client and munge (tools/setup.sh installs them).
 #include "program_support.hpp"
 
@@ -122,6 +123,10 @@ class LocalSlurm {
          << "SelectType=select/cons_tres\nSelectTypeParameters=CR_Core\nReturnToService=2\n"
          << "NodeName=localhost NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN\n"
          << "PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP\n";
+    // slurmd sets up a cgroup plugin even when nothing uses one; autodetection fails where no cgroup
+    // file system is mounted (a chroot with /sys bound but not its submounts). The v1 plugin without
+    // automount starts anywhere and, with the plugins above, is never asked for a cgroup.
+    std::ofstream(dir_ + "/cgroup.conf") << "CgroupPlugin=cgroup/v1\nCgroupAutomount=no\n";
   }
 
   static void stop(const std::string& pid_file) {
