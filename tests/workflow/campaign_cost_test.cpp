@@ -74,7 +74,9 @@ TEST(CampaignCost, DryRunPrintsThePlanAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   for (const char* part : {"friction-0.2", "friction-0.4", "own, shared with 1", "from friction-0.2",
                            "1 packing for 2 cases", "estimated cost of the 2 cases to run", "2e+06 particle-steps/s",
-                           "2 at a time", "dry run"})
+                           "2 at a time", "dry run", "particles    memory",
+                           // quick_silo's 150 particles at the budget of 1,000 bytes each
+                           "memory: 0.15 MB for the largest case (150 particles"})
     EXPECT_NE(r.output.find(part), std::string::npos) << part << " in " << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/results"));
 }

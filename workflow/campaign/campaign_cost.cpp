@@ -1,6 +1,7 @@
 #include "workflow/campaign/campaign_cost.hpp"
 
 #include "workflow/campaign/case_naming.hpp"
+#include "scenarios/resource_check.hpp"
 
 #include <fmt/format.h>
 
@@ -10,6 +11,12 @@
 #include <queue>
 
 namespace sfrdem::workflow::campaign {
+
+namespace {
+std::string memory_text(double bytes) {
+  return bytes >= 1e9 ? fmt::format("{:.3g} GB", bytes / 1e9) : fmt::format("{:.3g} MB", bytes / 1e6);
+}
+}  // namespace
 
 CostEstimate estimate_cost(const Campaign& campaign, const std::vector<bool>& to_run, const Throughput& throughput,
                            int jobs, const std::vector<double>& done_steps) {
@@ -65,8 +72,8 @@ std::string describe_plan(const Campaign& campaign, const std::vector<std::strin
                                 campaign.spec.description.empty() ? "" : ": " + campaign.spec.description);
   std::size_t state_width = 12;
   for (const auto& s : states) state_width = std::max(state_width, s.size());
-  out += fmt::format("  {:<{}}  {:<{}}  {:>14}  {:>10}  {}\n", "case", width, "state", state_width, "left to run", "time",
-                     "packing; parameters");
+  out += fmt::format("  {:<{}}  {:<{}}  {:>14}  {:>10}  {:>9}  {:>8}  {}\n", "case", width, "state", state_width,
+                     "left to run", "time", "particles", "memory", "packing; parameters");
   for (std::size_t k = 0; k < campaign.cases.size(); ++k) {
     const auto& c = campaign.cases[k];
     const std::string parameters = describe_settings(c.settings);
@@ -74,15 +81,25 @@ std::string describe_plan(const Campaign& campaign, const std::vector<std::strin
                                 : c.packing_users.empty() ? "own"
                                                           : fmt::format("own, shared with {}", c.packing_users.size());
     const bool finished = states[k] == "finished";
-    out += fmt::format("  {:<{}}  {:<{}}  {:>14}  {:>10}  {}; {}\n", c.id, width, states[k], state_width,
+    out += fmt::format("  {:<{}}  {:<{}}  {:>14}  {:>10}  {:>9}  {:>8}  {}; {}\n", c.id, width, states[k], state_width,
                        finished ? std::string("-") : fmt::format("{:.3g}", cost.case_particle_steps[k]),
-                       finished ? "-" : scenarios::human_duration(cost.case_seconds[k]), packing,
-                       parameters.empty() ? "(the base scene)" : parameters);
+                       finished ? "-" : scenarios::human_duration(cost.case_seconds[k]),
+                       std::isnan(c.particles) ? std::string("?") : fmt::format("{:.3g}", c.particles),
+                       std::isnan(c.particles) ? std::string("?") : memory_text(c.particles * scenarios::kPlannedBytesPerParticle),
+                       packing, parameters.empty() ? "(the base scene)" : parameters);
   }
   std::size_t packings = 0;
   for (const auto& c : campaign.cases) packings += c.packing_from.empty() ? 1 : 0;
   out += fmt::format("  {} packing{} for {} case{}\n", packings, packings == 1 ? "" : "s", campaign.cases.size(),
                      campaign.cases.size() == 1 ? "" : "s");
+  double largest = 0.0;
+  for (const auto& c : campaign.cases)
+    if (!std::isnan(c.particles)) largest = std::max(largest, c.particles);
+  if (largest > 0)
+    out += fmt::format("  memory: {} for the largest case ({:.3g} particles at the {:.0f} bytes each budgeted; the engine "
+                       "itself uses about 330..450), times the cases run at once\n",
+                       memory_text(largest * scenarios::kPlannedBytesPerParticle), largest,
+                       scenarios::kPlannedBytesPerParticle);
   out += fmt::format("estimated cost of the {} case{} to run: {:.3g} particle-steps", cost.cases_to_run,
                      cost.cases_to_run == 1 ? "" : "s", cost.particle_steps);
   if (throughput.particle_steps_per_second > 0)

@@ -246,6 +246,7 @@ Campaign expand_campaign(const CampaignSpec& spec) {
     try {
       const scenarios::LoadedScene scene = scenarios::load_scene(k.scene, spec.file);
       k.particle_steps = type->estimate_particle_steps ? type->estimate_particle_steps(scene.config) : NAN;
+      if (const auto planned = scene.scenario->planned_particles(); planned.count > 0) k.particles = planned.count;
     } catch (const io::ConfigError& e) {
       refuse_case(c, k, e);
     }

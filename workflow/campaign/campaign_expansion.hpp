@@ -5,6 +5,7 @@
 #include "workflow/campaign/campaign_spec.hpp"
 #include "scenarios/scenario.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct CampaignCase {
   std::string packing_from;
   std::vector<std::string> packing_users;
   double particle_steps = 0.0;  // the scene's own estimate (NaN when the scene gives none)
+  double particles = NAN;       // the most particles it holds at once (NaN when the scene does not say)
 };
 
 struct Campaign {
