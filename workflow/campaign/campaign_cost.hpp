@@ -25,7 +25,8 @@ CostEstimate estimate_cost(const Campaign& campaign, const std::vector<bool>& to
                            int jobs, const std::vector<double>& done = {});
 
 // The plan as printed before anything runs: one line per case (state, particle-steps left, time,
-// particles, memory budget, packing, parameters), then the totals and how the throughput was measured. jobs = 0: a Slurm array, all at once.
+// particles, memory budget, packing, parameters), then the totals and how the throughput was
+// measured. jobs = 0: a Slurm array, all at once.
 std::string describe_plan(const Campaign& campaign, const std::vector<std::string>& states, const CostEstimate& cost,
                           const Throughput& throughput, int jobs, int threads);
 
