@@ -132,7 +132,7 @@ TEST_F(SlurmClusterEndToEnd, ACampaignArrayRunsEveryCaseOnceAsALocalSweepWouldAn
 TEST_F(SlurmClusterEndToEnd, AFailedPackingCancelsTheCasesThatWaitForItAndTheReportStillRuns) {
   const LocalSlurm& slurm = *slurm_;
   const std::string dir = fresh_folder("slurm-campaign-failing"), cluster = dir + "/cluster";
-  // No particle may move at all in the second packing: its first health check fails the case.
+  // In the packings at max_speed 1e-6 no particle may move at all: the first health check fails it.
   const std::string file = emit(dir, {{"drain.friction", {0.3, 0.5}}, {"health.max_speed", {100.0, 1e-6}}});
   ASSERT_FALSE(file.empty());
   const std::string producer = "friction-0.3_max_speed-1e-06", waiting = "friction-0.5_max_speed-1e-06";
