@@ -9,6 +9,7 @@
 
 #include <arpa/inet.h>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <netinet/in.h>
@@ -32,7 +33,10 @@ class LocalSlurm {
     return missing;
   }
 
-  explicit LocalSlurm(const std::string& dir) : dir_(dir) {
+  // In a folder of its own under /tmp, made by mkdtemp: munged refuses a key, socket or seed whose
+  // folder, or any folder above it, others may write without the sticky bit, whatever the umask or
+  // TMPDIR of the test would have made.
+  LocalSlurm() : dir_(private_folder()) {
     std::filesystem::create_directories(dir_ + "/state");
     std::filesystem::create_directories(dir_ + "/spool");
     write_key();
@@ -46,6 +50,8 @@ class LocalSlurm {
   }
   ~LocalSlurm() {
     for (const char* daemon : {"slurmd", "slurmctld", "munged"}) stop(dir_ + "/" + daemon + ".pid");
+    std::error_code ignored;
+    std::filesystem::remove_all(dir_, ignored);
   }
   LocalSlurm(const LocalSlurm&) = delete;
   LocalSlurm& operator=(const LocalSlurm&) = delete;
@@ -76,6 +82,15 @@ class LocalSlurm {
 
  private:
   std::string socket() const { return dir_ + "/munge.socket"; }
+
+  static std::string private_folder() {
+    std::string pattern = "/tmp/sfrdem-slurm-XXXXXX";
+    if (!::mkdtemp(pattern.data())) ADD_FAILURE() << "cannot make a private folder in /tmp";
+    // Others may enter it (a socket's clients must) but not write into it.
+    namespace fs = std::filesystem;
+    fs::permissions(pattern, fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec);
+    return pattern;
+  }
 
   // Each daemon forks into the background and its first process exits once it is ready.
   void run(const std::string& daemon, const std::vector<std::string>& args) const {

@@ -80,7 +80,7 @@ class SlurmClusterEndToEnd : public ::testing::Test {
     if (const auto missing = LocalSlurm::missing_programs(); !missing.empty())
       FAIL() << missing.front() << " is not installed: tools/setup.sh installs slurmctld, slurmd, slurm-client and munge";
     if (::geteuid() != 0) GTEST_SKIP() << "slurmd starts jobs as their user, so it runs as root";
-    slurm_ = std::make_unique<LocalSlurm>(fresh_folder("slurm-cluster"));
+    slurm_ = std::make_unique<LocalSlurm>();
     ASSERT_TRUE(slurm_->up()) << slurm_->logs();
   }
   std::unique_ptr<LocalSlurm> slurm_;
