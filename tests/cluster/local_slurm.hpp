@@ -46,7 +46,7 @@ class LocalSlurm {
     write_config();
     run("/usr/sbin/slurmctld", {});
     run("/usr/sbin/slurmd", {"-N", "localhost"});
-    up_ = wait_until([&] { return client("/usr/bin/sinfo", {"-h", "-o", "%T"}).output == "idle\n"; }, 60.0);
+    up_ = wait_until([&] { return client("/usr/bin/sinfo", {"-h", "-o", "%T"}).output == "idle\n"; }, 60.0, kPoll);
   }
   ~LocalSlurm() {
     for (const char* daemon : {"slurmd", "slurmctld", "munged"}) stop(dir_ + "/" + daemon + ".pid");
@@ -68,7 +68,7 @@ class LocalSlurm {
     return wait_until([&] {
       const ProgramResult q = client("/usr/bin/squeue", {"-h", "-o", "%i"});
       return q.exit_code == 0 && q.output.empty();
-    }, seconds);
+    }, seconds, kPoll);
   }
   // The daemons' logs, for a failure message.
   std::string logs() const {
@@ -81,6 +81,9 @@ class LocalSlurm {
   }
 
  private:
+  // Seconds between two questions to the cluster: each starts a client program.
+  static constexpr double kPoll = 0.25;
+
   std::string socket() const { return dir_ + "/munge.socket"; }
 
   static std::string private_folder() {
@@ -114,9 +117,10 @@ class LocalSlurm {
     address.sin_family = AF_INET;
     address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     socklen_t length = sizeof address;
-    ::bind(s, reinterpret_cast<sockaddr*>(&address), length);
-    ::getsockname(s, reinterpret_cast<sockaddr*>(&address), &length);
-    ::close(s);
+    const bool bound = s >= 0 && ::bind(s, reinterpret_cast<sockaddr*>(&address), length) == 0 &&
+                       ::getsockname(s, reinterpret_cast<sockaddr*>(&address), &length) == 0;
+    if (s >= 0) ::close(s);
+    EXPECT_TRUE(bound) << "no free port on the loopback interface";
     return ntohs(address.sin_port);
   }
 

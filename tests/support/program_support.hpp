@@ -87,11 +87,12 @@ inline ProgramResult run_program(const std::string& program, const std::vector<s
 
 inline ProgramResult run_sfrdem(const std::vector<std::string>& args) { return run_program(SFRDEM_BINARY, args); }
 
-inline bool wait_until(const std::function<bool()>& condition, double seconds) {
+// Polls `condition` every `interval` seconds (a condition that starts a program wants a longer one).
+inline bool wait_until(const std::function<bool()>& condition, double seconds, double interval = 0.02) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < until) {
     if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::duration<double>(interval));
   }
   return condition();
 }

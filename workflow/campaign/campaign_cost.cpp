@@ -96,8 +96,8 @@ std::string describe_plan(const Campaign& campaign, const std::vector<std::strin
   for (const auto& c : campaign.cases)
     if (!std::isnan(c.particles)) largest = std::max(largest, c.particles);
   if (largest > 0)
-    out += fmt::format("  memory: {} for the largest case ({:.3g} particles at the {:.0f} bytes each budgeted; the engine "
-                       "itself uses about 330..450), times the cases run at once\n",
+    out += fmt::format("  memory: {} for the largest case ({:.3g} particles at the {:.0f} bytes each budgeted), times "
+                       "the cases run at once\n",
                        memory_text(largest * scenarios::kPlannedBytesPerParticle), largest,
                        scenarios::kPlannedBytesPerParticle);
   out += fmt::format("estimated cost of the {} case{} to run: {:.3g} particle-steps", cost.cases_to_run,
