@@ -2,17 +2,13 @@
 
 #include "engine/cpu_path_dispatch.hpp"
 #include "engine/motion_kernels.hpp"
-#include "engine/pair_batch.hpp"
+#include "engine/pair_pass.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <time.h>
-
-#if defined(__x86_64__)
-#include <immintrin.h>
-#endif
 
 namespace sfrdem {
 
@@ -22,94 +18,6 @@ double process_cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-// Squared gap to contact of a chunk of listed pairs (negative: touching), as if every partner were
-// seen directly. Scalar on purpose: the coordinates are scattered, and gathering them into vectors
-// (what the compiler does unasked) measured 5 % slower on the chute benchmark than plain loads.
-__attribute__((optimize("no-tree-vectorize"))) void chunk_gaps(const std::uint32_t* __restrict owner,
-                                                                 const std::uint32_t* __restrict partner, std::uint32_t n,
-                                                                 const double* __restrict xd,
-                                                                 const double* __restrict radius, double* __restrict gap) {
-  for (std::uint32_t k = 0; k < n; ++k) {
-    const std::size_t i = owner[k], j = partner[k] & NeighborList::kIndexMask;
-    const double* xi = xd + 3 * i;
-    const double* xj = xd + 3 * j;
-    const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
-    const double radsum = radius[i] + radius[j];
-    gap[k] = dx * dx + dy * dy + dz * dz - radsum * radsum;
-  }
-}
-
-// Which entries of a chunk the pair pass visits: those touching (gap < 0) and those seen through an
-// image (whose gap the gap pass did not compute); `visit` gets their indices in order. `ended` gets
-// the direct pairs that no longer touch but did (rare; their histories are cleared). Which pairs
-// touch is unpredictable (half of them in a dense packing), so the selection has no branches; the
-// AVX-512 form below takes 8 entries at a time (a compress), this one takes one (the same selection).
-constexpr std::uint32_t kSelectWidth = 8;
-
-std::uint32_t select_visits_from(std::uint32_t k, std::uint32_t visits, const double* __restrict gap,
-                                 const std::uint32_t* __restrict partner, const std::uint8_t* __restrict touching,
-                                 std::uint32_t n, std::uint32_t* __restrict visit, std::uint32_t* __restrict ended,
-                                 std::uint32_t& endings) {
-  for (; k < n; ++k) {
-    const bool through_image = partner[k] > NeighborList::kIndexMask;
-    visit[visits] = k;
-    visits += (gap[k] < 0.0) | through_image;
-    ended[endings] = k;
-    endings += (gap[k] >= 0.0) & !through_image & (touching[k] != 0);
-  }
-  return visits;
-}
-
-std::uint32_t select_visits(const double* __restrict gap, const std::uint32_t* __restrict partner,
-                            const std::uint8_t* __restrict touching, std::uint32_t n, std::uint32_t* __restrict visit,
-                            std::uint32_t* __restrict ended, std::uint32_t& endings) {
-  return select_visits_from(0, 0, gap, partner, touching, n, visit, ended, endings);
-}
-
-#if defined(__x86_64__) && defined(__GNUC__)
-constexpr bool kHaveCompressSelection = true;
-[[gnu::target("avx512f,avx512vl,avx512bw")]] std::uint32_t select_visits_compress(
-    const double* __restrict gap, const std::uint32_t* __restrict partner, const std::uint8_t* __restrict touching,
-    std::uint32_t n, std::uint32_t* __restrict visit, std::uint32_t* __restrict ended, std::uint32_t& endings) {
-  std::uint32_t visits = 0, k = 0;
-  const __m512d zero = _mm512_setzero_pd();
-  const __m256i index_mask = _mm256_set1_epi32(static_cast<int>(NeighborList::kIndexMask));
-  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  for (; k + kSelectWidth <= n; k += kSelectWidth) {
-    const __m512d g = _mm512_loadu_pd(gap + k);
-    const __m256i p = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(partner + k));
-    const __mmask8 image = _mm256_cmpgt_epu32_mask(p, index_mask);
-    const __mmask8 take = _mm512_cmp_pd_mask(g, zero, _CMP_LT_OQ) | image;
-    const __m256i indices = _mm256_add_epi32(lanes, _mm256_set1_epi32(static_cast<int>(k)));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(visit + visits), _mm256_maskz_compress_epi32(take, indices));
-    visits += static_cast<std::uint32_t>(__builtin_popcount(take));
-    const __m128i was = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(touching + k));
-    for (unsigned end = _mm_test_epi8_mask(was, was) & _mm512_cmp_pd_mask(g, zero, _CMP_GE_OQ) & ~image; end;
-         end &= end - 1)
-      ended[endings++] = k + static_cast<std::uint32_t>(__builtin_ctz(end));
-  }
-  return select_visits_from(k, visits, gap, partner, touching, n, visit, ended, endings);
-}
-#else
-constexpr bool kHaveCompressSelection = false;
-std::uint32_t select_visits_compress(const double* gap, const std::uint32_t* partner, const std::uint8_t* touching,
-                                     std::uint32_t n, std::uint32_t* visit, std::uint32_t* ended,
-                                     std::uint32_t& endings) {
-  return select_visits(gap, partner, touching, n, visit, ended, endings);
-}
-#endif
-
-// Whether this simulation's path may use the compress selection: the AVX-512 path, or a native build
-// for a CPU that has the instructions.
-bool compress_selection_on(CpuPath path) {
-#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
-  (void)path;
-  return kHaveCompressSelection;
-#else
-  return kHaveCompressSelection && path == CpuPath::avx512;
-#endif
 }
 
 FirstHalf first_half_of(const SimulationSettings& s) {
@@ -391,124 +299,26 @@ void Simulation::compute_forces(bool update_history, bool integrate, bool begin_
 
 template <class Law, bool kUpdateHistory>
 void Simulation::compute_block_pairs(const Law& law, int b) {
-  // Raw pointers: the loop writes forces through them, and the compiler must not fear that those
-  // stores change the arrays' addresses.
-  const Vec3* __restrict x = particles_.x.data();
-  const Vec3* __restrict v = particles_.v.data();
-  const Vec3* __restrict omega = particles_.omega.data();
-  const double* __restrict radius = particles_.radius.data();
-  const double* __restrict mass = particles_.mass.data();
-  const Group* __restrict group = particles_.group.data();
-  Vec3* __restrict f = particles_.f.data();
-  Vec3* __restrict torque = particles_.torque.data();
-  const std::uint32_t* __restrict offset = list_.offset.data();
-  const std::uint32_t* __restrict partner = list_.partner.data();
-  Vec3* __restrict shear = list_.shear.data();
-  std::uint8_t* __restrict touching = list_.touching.data();
-  const ImageTransform* transforms = boundaries_.transforms().data();
+  const PairArrays a(particles_, list_, boundaries_);
   const double dt = settings_.dt;
   BlockTally& tally = tallies_[b];
+  OverlapRecord largest{tally.max_overlap_fraction};
   std::uint64_t touching_count = 0;
-  double max_fraction = tally.max_overlap_fraction;
-  const double* __restrict xd = reinterpret_cast<const double*>(x);  // x, y, z of slot j at 3j
-  const std::uint32_t* __restrict owner = list_.owner.data();
   PairBatch& batch = *batches_[b];
   batch.size = 0;
   const bool compress = compress_selection_on(settings_.cpu_path);
-
-  // Runs the contact law over the batch and scatters forces, torques and histories back.
-  // The batch is in list order, so consecutive pairs mostly share their owner: its force and torque
-  // stay in registers for the run (a pair's partner is never its owner, so nothing else writes them
-  // meanwhile) and every sum is formed in the same order as one pair at a time.
   auto flush = [&] {
     batch.compute<Law, kUpdateHistory>(law.c, dt);
-    if (batch.size == 0) return;
-    // Plain scalars: Eigen's small-vector update `a -= r * b` is not always inlined here.
-    double* __restrict fd = reinterpret_cast<double*>(f);
-    double* __restrict td = reinterpret_cast<double*>(torque);
-    std::uint32_t owner_slot = batch.owner[0];
-    double fo[3] = {fd[3 * owner_slot], fd[3 * owner_slot + 1], fd[3 * owner_slot + 2]};
-    double to[3] = {td[3 * owner_slot], td[3 * owner_slot + 1], td[3 * owner_slot + 2]};
-    for (int k = 0; k < batch.size; ++k) {
-      const std::uint32_t i = batch.owner[k], j = batch.partner[k], e = batch.entry[k];
-      if (i != owner_slot) {
-        for (int a = 0; a < 3; ++a) {
-          fd[3 * owner_slot + a] = fo[a];
-          td[3 * owner_slot + a] = to[a];
-          fo[a] = fd[3 * i + a];
-          to[a] = td[3 * i + a];
-        }
-        owner_slot = i;
-      }
-      const double ri = batch.ri[k], rj = batch.rj[k];
-      Vec3 force(batch.f1[k], batch.f2[k], batch.f3[k]), arm(batch.a1[k], batch.a2[k], batch.a3[k]);
-      for (int a = 0; a < 3; ++a) {
-        fo[a] += force[a];
-        to[a] -= ri * arm[a];
-      }
-      if (batch.image[k]) {  // the partner gets them in its own frame
-        const ImageTransform& t = transforms[batch.image[k]];
-        force = t.unrotate(force);
-        arm = t.unrotate(arm);
-      }
-      for (int a = 0; a < 3; ++a) {
-        fd[3 * j + a] -= force[a];
-        td[3 * j + a] -= rj * arm[a];
-      }
-      shear[e] = Vec3(batch.s1[k], batch.s2[k], batch.s3[k]);
-      // Overlap as a fraction of the smaller diameter, divided out only when a new largest is found.
-      const double smaller_diameter = 2.0 * std::min(ri, rj);
-      if (batch.overlap[k] > max_fraction * smaller_diameter) {
-        max_fraction = batch.overlap[k] / smaller_diameter;
-        tally.overlap_i = i;
-        tally.overlap_j = j;
-        tally.overlap_wall = -1;
-      }
-    }
-    for (int a = 0; a < 3; ++a) {
-      fd[3 * owner_slot + a] = fo[a];
-      td[3 * owner_slot + a] = to[a];
-    }
     touching_count += static_cast<std::uint64_t>(batch.size);
-    batch.size = 0;
+    scatter_batch(batch, a, largest);
   };
-
-  // Queues a touching pair for the batched contact law.
   auto touch = [&](std::uint32_t e, std::uint32_t i, std::uint32_t j, int image, double dx, double dy, double dz) {
-    touching[e] = 1;
-    const double ri = radius[i], rj = radius[j];
-    const ImageTransform* t = image ? &transforms[image] : nullptr;
-    const Vec3 vr = v[i] - (t ? t->rotate(v[j]) : v[j]);
-    const Vec3 w = ri * omega[i] + rj * (t ? t->rotate(omega[j]) : omega[j]);
-    const int k = batch.size++;
-    batch.entry[k] = e;
-    batch.owner[k] = i;
-    batch.partner[k] = j;
-    batch.image[k] = static_cast<std::uint8_t>(image);
-    batch.dx[k] = dx;
-    batch.dy[k] = dy;
-    batch.dz[k] = dz;
-    batch.rsq[k] = dx * dx + dy * dy + dz * dz;
-    batch.ri[k] = ri;
-    batch.rj[k] = rj;
-    batch.mi[k] = mass[i];
-    batch.mj[k] = mass[j];
-    batch.frozen_i[k] = group[i] == Group::frozen ? 1.0 : 0.0;
-    batch.frozen_j[k] = group[j] == Group::frozen ? 1.0 : 0.0;
-    batch.vr1[k] = vr.x();
-    batch.vr2[k] = vr.y();
-    batch.vr3[k] = vr.z();
-    batch.w1[k] = w.x();
-    batch.w2[k] = w.y();
-    batch.w3[k] = w.z();
-    batch.s1[k] = shear[e].x();
-    batch.s2[k] = shear[e].y();
-    batch.s3[k] = shear[e].z();
+    queue_pair(batch, a, e, i, j, image, dx, dy, dz);
     if (batch.full()) flush();
   };
   auto separated = [&](std::uint32_t e) {
-    touching[e] = 0;
-    shear[e].setZero();
+    a.touching[e] = 0;
+    a.shear[e].setZero();
   };
 
   // The block's entries in chunks, as one flat list: most rows hold only a few entries, so a loop per
@@ -519,45 +329,52 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
   constexpr std::uint32_t kPrefetchAhead = 8;
   alignas(64) double gap[kChunk];
   std::uint32_t visit[kChunk + kSelectWidth];  // the vector selection stores a whole vector past the end
-  const std::uint32_t entries_end = offset[layout_.end(b)];
-  for (std::uint32_t start = offset[layout_.begin(b)]; start < entries_end; start += kChunk) {
+  const std::uint32_t entries_end = list_.offset[layout_.end(b)];
+  for (std::uint32_t start = list_.offset[layout_.begin(b)]; start < entries_end; start += kChunk) {
     const std::uint32_t n = std::min(kChunk, entries_end - start);
-    chunk_gaps(owner + start, partner + start, n, xd, radius, gap);
+    chunk_gaps(a.owner + start, a.partner + start, n, a.x, a.radius, gap);
     std::uint32_t ended[kChunk];
     std::uint32_t endings = 0;
     const std::uint32_t visits =
-        compress ? select_visits_compress(gap, partner + start, touching + start, n, visit, ended, endings)
-                 : select_visits(gap, partner + start, touching + start, n, visit, ended, endings);
+        compress ? select_visits_compress(gap, a.partner + start, a.touching + start, n, visit, ended, endings)
+                 : select_visits(gap, a.partner + start, a.touching + start, n, visit, ended, endings);
     for (std::uint32_t h = 0; h < endings; ++h) separated(start + ended[h]);
     for (std::uint32_t h = 0; h < visits; ++h) {
       // The velocities, spins and history of a pair a few visits ahead are requested now: they are
       // scattered, and waiting for each in turn dominated this loop.
       if (h + kPrefetchAhead < visits) {
         const std::uint32_t ahead = start + visit[h + kPrefetchAhead];
-        const std::uint32_t j_ahead = NeighborList::slot_of(partner[ahead]);
-        __builtin_prefetch(&v[j_ahead]);
-        __builtin_prefetch(&omega[j_ahead]);
-        __builtin_prefetch(&v[owner[ahead]]);
-        __builtin_prefetch(&omega[owner[ahead]]);
-        __builtin_prefetch(&shear[ahead]);
+        const std::uint32_t j_ahead = NeighborList::slot_of(a.partner[ahead]);
+        __builtin_prefetch(&a.v[j_ahead]);
+        __builtin_prefetch(&a.omega[j_ahead]);
+        __builtin_prefetch(&a.v[a.owner[ahead]]);
+        __builtin_prefetch(&a.omega[a.owner[ahead]]);
+        __builtin_prefetch(&a.shear[ahead]);
       }
       const std::uint32_t e = start + visit[h];
-      const std::uint32_t i = owner[e];
-      const std::uint32_t j = NeighborList::slot_of(partner[e]);
-      const int image = NeighborList::image_of(partner[e]);
+      const std::uint32_t i = a.owner[e];
+      const std::uint32_t j = NeighborList::slot_of(a.partner[e]);
+      const int image = NeighborList::image_of(a.partner[e]);
+      const double* xi = a.x + 3 * i;
       if (!image) {
-        touch(e, i, j, 0, xd[3 * i] - xd[3 * j], xd[3 * i + 1] - xd[3 * j + 1], xd[3 * i + 2] - xd[3 * j + 2]);
+        const double* xj = a.x + 3 * j;
+        touch(e, i, j, 0, xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]);
         continue;
       }
-      const Vec3 xj = transforms[image].apply(x[j]);
-      const double dx = x[i].x() - xj.x(), dy = x[i].y() - xj.y(), dz = x[i].z() - xj.z();
-      const double radsum = radius[i] + radius[j];
+      const Vec3 xj = a.transforms[image].apply(a.position(j));
+      const double dx = xi[0] - xj.x(), dy = xi[1] - xj.y(), dz = xi[2] - xj.z();
+      const double radsum = a.radius[i] + a.radius[j];
       if (dx * dx + dy * dy + dz * dz < radsum * radsum) touch(e, i, j, image, dx, dy, dz);
-      else if (touching[e]) separated(e);
+      else if (a.touching[e]) separated(e);
     }
   }
   flush();
-  tally.max_overlap_fraction = max_fraction;
+  tally.max_overlap_fraction = largest.fraction;
+  if (largest.found) {
+    tally.overlap_i = largest.i;
+    tally.overlap_j = largest.j;
+    tally.overlap_wall = -1;
+  }
   tally.touching += touching_count;
 }
 

@@ -4,10 +4,10 @@
 // A scenario builds a Simulation, then calls step() and reads the particles between steps.
 #include "engine/block_layout.hpp"
 #include "engine/boundaries.hpp"
-#include "engine/cell_grid.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/cpu_path.hpp"
 #include "engine/health_check.hpp"
+#include "engine/list_builder.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
@@ -157,10 +157,17 @@ class Simulation {
   void drift_block(int b);  // the first half of the step for one block: kick, drift, cleared forces
   double place_driven(int b);
   void dispatch_forces(bool update_history, bool integrate, bool begin_next = false);
+  // A neighbour rebuild (simulation_rebuild.cpp) and its steps, in order.
   void rebuild();
+  void apply_insertions();
+  std::vector<std::uint8_t> bring_into_domain();  // the image code that brought each slot back
+  std::vector<std::uint32_t> kept_slots();        // the slots not being removed
+  BlockLayout plan_layout(const std::vector<std::uint32_t>& order);  // and the grid's geometry
+  void sort_by_block_and_cell(std::vector<std::uint32_t>& order, BlockLayout& layout) const;
+  std::vector<std::uint8_t> reorder_particles(const std::vector<std::uint32_t>& order,
+                                              const std::vector<std::uint8_t>& remap);
   void transfer_history(const NeighborList& old_list, const std::vector<std::uint32_t>& new_to_old,
                         const std::vector<std::uint8_t>& remap_code);
-  void build_lists();
   void select_wall_candidates();
   // Clears particle i's histories in the slots of `wall_bits` (a wall's Wall::history_bits()); a
   // no-op, reading one mask, when it holds none there.
@@ -191,7 +198,7 @@ class Simulation {
   DrivenMotion driven_;
   std::unique_ptr<Parallel> parallel_;  // behind a pointer so that a Simulation can be moved
   BlockLayout layout_;
-  CellGrid grid_;
+  ListBuilder list_builder_;
   NeighborList list_;
   std::vector<Vec3> x_at_build_;
   HealthMonitor monitor_;

@@ -1,0 +1,189 @@
+#include "engine/list_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sfrdem {
+
+struct ListBuilder::Scan {
+  const ParticleStore& p;
+  const BlockLayout& layout;
+  const CellGrid& grid;
+  const std::vector<std::uint8_t>& cell_has_images;
+  ListSettings settings;
+  int block_axis;  // the block coordinate's axis, -1 for the radial one of a wedge
+};
+
+namespace {
+
+// The cells to scan around one particle, as runs of cells consecutive along x: each run is one
+// contiguous range of grid entries. At most 27.
+struct CellRuns {
+  std::uint32_t first[27], last[27];
+  int count = 0;
+};
+
+// Where block b's owned partners can lie (block_layout.hpp): later slots of b itself, or the next
+// block, which lies beyond b's upper face along the block axis when it is b + 1 (the wrap-around to
+// block 0 is seen through images only).
+struct OwnedSide {
+  bool next_is_direct;
+  double upper_face;
+};
+
+// Half a stencil where it can be: within a block slots follow the cell index, so a cell before i's
+// own holds no later slot of i's block. Such a cell can hold a partner i owns only through an image
+// or from the next block. A cell that reaches no further than the upper face along the block axis and
+// holds no image is skipped. Forward runs are scanned whole; i's own run from the first cell that may
+// hold an owned partner; a backward run from its first such cell when the block axis is x (cells
+// further along x reach further), else only its cells that may. With a radial (wedge) block
+// coordinate every cell is scanned.
+CellRuns owned_cell_runs(const CellGrid& grid, const std::vector<std::uint8_t>& cell_has_images, int block_axis,
+                         const OwnedSide& side, int cx, int cy, int cz) {
+  const auto dims = grid.dims();
+  auto may_own_from = [&](int x, int y, int z) {
+    if (cell_has_images[grid.index(x, y, z)]) return true;
+    if (!side.next_is_direct) return false;
+    if (block_axis < 0) return true;
+    const int k = block_axis == 0 ? x : (block_axis == 1 ? y : z);
+    const double edge = grid.upper_edge(block_axis, k);
+    return edge + 1e-6 * (std::fabs(edge) + std::fabs(side.upper_face) + 1.0) >= side.upper_face;
+  };
+  CellRuns runs;
+  auto add = [&](int xa, int xb, int y, int z) {
+    runs.first[runs.count] = grid.cell_begin(grid.index(xa, y, z));
+    runs.last[runs.count++] = grid.cell_end(grid.index(xb, y, z));
+  };
+  const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, dims[0] - 1);
+  const int y0 = std::max(cy - 1, 0), y1 = std::min(cy + 1, dims[1] - 1);
+  const int z0 = std::max(cz - 1, 0), z1 = std::min(cz + 1, dims[2] - 1);
+  for (int z = z0; z <= z1; ++z)
+    for (int y = y0; y <= y1; ++y) {
+      if ((z > cz) | ((z == cz) & (y > cy))) {
+        add(x0, x1, y, z);
+      } else if ((z == cz) & (y == cy)) {
+        add(x0 < cx && may_own_from(x0, y, z) ? x0 : cx, x1, y, z);
+      } else {
+        int xa = x0;
+        while (xa <= x1 && !may_own_from(xa, y, z)) ++xa;
+        if (xa <= x1 && (block_axis == 0 || xa == x0)) add(xa, x1, y, z);
+        else if (xa <= x1)
+          for (int x = xa; x <= x1; ++x)
+            if (may_own_from(x, y, z)) add(x, x, y, z);
+      }
+    }
+  return runs;
+}
+
+}  // namespace
+
+void ListBuilder::fill_grid(const ParticleStore& p, const Boundaries& boundaries, double reach) {
+  // Every particle, then the images through which periodic partners see it.
+  const std::size_t n = p.size();
+  entry_x_.clear();
+  entry_packed_.clear();
+  entry_x_.reserve(n + n / 4);
+  entry_packed_.reserve(n + n / 4);
+  std::vector<std::uint8_t> codes;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    entry_x_.push_back(p.x[i]);
+    entry_packed_.push_back(NeighborList::pack(i, 0));
+    if (!boundaries.any()) continue;
+    codes.clear();
+    boundaries.image_codes(p.x[i], reach, codes);
+    for (std::uint8_t code : codes) {
+      entry_x_.push_back(boundaries.transform(code).apply(p.x[i]));
+      entry_packed_.push_back(NeighborList::pack(i, code));
+    }
+  }
+  grid_.fill(entry_x_, entry_packed_);
+  // Cells holding images, whose ownership does not follow the slot order.
+  cell_has_images_.assign(grid_.cell_count(), 0);
+  for (std::size_t c = 0; c < grid_.cell_count(); ++c)
+    for (std::uint32_t e = grid_.cell_begin(static_cast<int>(c)); e < grid_.cell_end(static_cast<int>(c)); ++e)
+      cell_has_images_[c] |= NeighborList::image_of(grid_.packed(e)) != 0;
+}
+
+void ListBuilder::list_block(const Scan& scan, int b, std::vector<std::uint32_t>& out,
+                             std::vector<std::uint32_t>& count) const {
+  const ParticleStore& p = scan.p;
+  const BlockLayout& layout = scan.layout;
+  const double skin = scan.settings.skin;
+  const bool exclude = scan.settings.exclude_rigid_pairs;
+  // Pairs owned by block b: a later slot of b itself, or any slot of the next block. Blocks are
+  // contiguous slot ranges, so ownership is two comparisons, with a second range when the next block
+  // wraps around a periodic axis.
+  const int next = layout.next(b);
+  const std::uint32_t block_end = layout.end(b);
+  const std::uint32_t upper = next == b + 1 ? layout.end(next) : block_end;
+  const std::uint32_t wrap_begin = next == 0 ? layout.begin(0) : 0, wrap_end = next == 0 ? layout.end(0) : 0;
+  const OwnedSide side{next == b + 1, layout.lo + (b + 1) * layout.width};
+  out.clear();
+  std::vector<std::uint32_t> kept;
+  for (std::uint32_t i = layout.begin(b); i < block_end; ++i) {
+    const Vec3 xi = p.x[i];
+    const double ri = p.radius[i];
+    const bool rigid_i = p.group[i] != Group::mobile;
+    int cx, cy, cz;
+    grid_.coordinates(grid_.cell_of(xi), cx, cy, cz);
+    const CellRuns runs = owned_cell_runs(grid_, cell_has_images_, scan.block_axis, side, cx, cy, cz);
+    std::size_t candidates = 0;
+    for (int r = 0; r < runs.count; ++r) candidates += runs.last[r] - runs.first[r];
+    kept.resize(candidates);
+    std::size_t n = 0;
+    // The tests are combined without branches, since which candidates pass is unpredictable.
+    for (int r = 0; r < runs.count; ++r)
+      for (std::uint32_t e = runs.first[r]; e < runs.last[r]; ++e) {
+        const std::uint32_t packed = grid_.packed(e);
+        const std::uint32_t j = NeighborList::slot_of(packed);
+        // Each pair once: a later slot of block b, or any slot of the next block (unsigned
+        // wrap-around makes each range test one comparison).
+        const bool owned = (j - i - 1u < upper - i - 1u) | (j - wrap_begin < wrap_end - wrap_begin);
+        const bool excluded = exclude & rigid_i & (p.group[j] != Group::mobile);
+        const double cut = ri + p.radius[j] + skin;
+        const bool close = (xi - grid_.position(e)).squaredNorm() < cut * cut;
+        kept[n] = packed;
+        n += owned & !excluded & close;
+      }
+    // Direct partners first, then those seen through images.
+    const std::size_t before = out.size();
+    for (std::size_t k = 0; k < n; ++k)
+      if (!NeighborList::image_of(kept[k])) out.push_back(kept[k]);
+    for (std::size_t k = 0; k < n; ++k)
+      if (NeighborList::image_of(kept[k])) out.push_back(kept[k]);
+    count[i] = static_cast<std::uint32_t>(out.size() - before);
+  }
+}
+
+NeighborList ListBuilder::build(const ParticleStore& p, const BlockLayout& layout, const Boundaries& boundaries,
+                                const ListSettings& settings, Parallel& parallel) {
+  const std::size_t n = p.size();
+  double max_radius = 0.0;
+  for (double r : p.radius) max_radius = std::max(max_radius, r);
+  fill_grid(p, boundaries, 2.0 * max_radius + settings.skin);
+
+  const int block_axis = layout.coordinate == BlockCoordinate::radial ? -1 : static_cast<int>(layout.coordinate);
+  const Scan scan{p, layout, grid_, cell_has_images_, settings, block_axis};
+  std::vector<std::vector<std::uint32_t>> partners(layout.count);
+  std::vector<std::uint32_t> count(n, 0);
+  parallel.for_each(layout.count, [&](std::size_t b) { list_block(scan, static_cast<int>(b), partners[b], count); });
+
+  NeighborList fresh;
+  fresh.offset.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) fresh.offset[i + 1] = fresh.offset[i] + count[i];
+  const std::size_t entries = fresh.offset[n];
+  fresh.partner.resize(entries);
+  fresh.owner.resize(entries);
+  fresh.shear.resize(entries);  // Eigen vectors: not initialised here, but below, block by block
+  fresh.touching.assign(entries, 0);
+  parallel.for_each(layout.count, [&](std::size_t bk) {
+    const int b = static_cast<int>(bk);
+    const std::uint32_t first = fresh.offset[layout.begin(b)];
+    std::copy(partners[b].begin(), partners[b].end(), fresh.partner.begin() + first);
+    fresh.assign_owners(layout.begin(b), layout.end(b));
+    std::fill(fresh.shear.begin() + first, fresh.shear.begin() + fresh.offset[layout.end(b)], Vec3::Zero());
+  });
+  return fresh;
+}
+
+}  // namespace sfrdem
