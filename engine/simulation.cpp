@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 #include <time.h>
 
 namespace sfrdem {
@@ -22,6 +23,28 @@ double process_cpu_seconds() {
 
 FirstHalf first_half_of(const SimulationSettings& s) {
   return {s.dt, 0.5 * s.dt, 0.5 * s.dt / kSphereInertiaFactor, s.integrator == Integrator::velocity_verlet};
+}
+
+// Whether the motion loops take four particles at a time: on the paths with 256-bit vectors. The
+// baseline path's SSE2 emulates a Lanes4 in halves and its shuffles element by element, measured 1.4
+// to 1.8 times slower than one particle at a time; both give the same bits.
+bool four_lanes_on(CpuPath path) {
+#if defined(__AVX__)
+  (void)path;
+  return true;  // a native build for a CPU with 256-bit vectors
+#else
+  return path != CpuPath::baseline;
+#endif
+}
+
+// The first half of a step for lane type T at slot i, with its tallies.
+template <class T>
+[[gnu::always_inline]] inline void begin_step(const MotionArrays& arrays, std::uint32_t i, MotionLanes<T>& p,
+                                              const FirstHalf& half, LaneMaxima<T>& m) {
+  T x_built[3];
+  load_vectors(arrays.x_built + 3 * std::size_t{i}, x_built);
+  m.displacement = lane_max(m.displacement, begin_lanes(p, x_built, half));
+  m.driven |= p.group == kWideDriven;
 }
 
 }  // namespace
@@ -234,14 +257,16 @@ void Simulation::initial_integrate() {
 void Simulation::drift_block(int b) {
   const MotionArrays arrays(particles_, x_at_build_);
   const FirstHalf half = first_half_of(settings_);
-  double max_disp = 0.0;
-  std::int64_t any_driven = 0;  // not bool: GCC does not vectorise a reduction over bool
-#pragma omp simd reduction(max : max_disp) reduction(| : any_driven)
-  for (std::uint32_t i = layout_.begin(b); i < layout_.end(b); ++i) {
-    max_disp = std::max(max_disp, begin_step(arrays, i, half));
-    any_driven |= wide_group(arrays, i) == kWideDriven;
-  }
-  if (any_driven) max_disp = std::max(max_disp, place_driven(b));
+  BlockMaxima maxima;
+  over_lanes(four_lanes_on(settings_.cpu_path), layout_.begin(b), layout_.end(b), [&](auto lane, std::uint32_t i) {
+    using T = decltype(lane);
+    MotionLanes<T> p;
+    p.load(arrays, i);
+    begin_step(arrays, i, p, half, maxima.of<T>());
+    p.store(arrays, i);
+  });
+  double max_disp = maxima.displacement();
+  if (maxima.driven()) max_disp = std::max(max_disp, place_driven(b));
   tallies_[b].max_displacement_squared = max_disp;
 }
 
@@ -437,40 +462,42 @@ void Simulation::end_and_begin_step(int b, bool integrate) {
   const SecondHalf second{{settings_.gravity.x(), settings_.gravity.y(), settings_.gravity.z()},
                           dtf, dtf / kSphereInertiaFactor, settings_.viscous_damping, integrate};
   const FirstHalf first = first_half_of(settings_);
-  // One vectorised loop over the block: the second half of this step with the block's health
-  // tallies, and with kBeginNext the first half of the next step (inside run()), while the
-  // particle is in registers. Which particle is the fastest or the first non-finite one is looked up
-  // only when it is reported (reduce_health).
-  double max_speed = 0.0, max_disp = 0.0;
-  std::int64_t non_finite = 0, any_driven = 0;  // not bool: GCC does not vectorise a reduction over bool
-  // The kinetic energy is summed in a fixed pattern of lanes, not by the loop's own reduction, whose
-  // partial sums would follow the vector width and so differ in their last bits between CPU paths.
+  // One loop over the block, four particles at a time: the second half of this step with the block's
+  // health tallies, and with kBeginNext the first half of the next step (inside run()), while the
+  // particles are in registers. Which particle is the fastest or the first non-finite one is looked
+  // up only when it is reported (reduce_health).
+  BlockMaxima maxima;
+  const bool four = four_lanes_on(settings_.cpu_path);
+  // The kinetic energy is summed in a fixed pattern of lanes, so that no sum's order depends on the
+  // CPU path.
   constexpr std::uint32_t kChunk = 64, kLanes = 8;
   double lane_energy[kLanes] = {};
   for (std::uint32_t start = layout_.begin(b); start < layout_.end(b); start += kChunk) {
     const std::uint32_t stop = std::min(start + kChunk, layout_.end(b));
     alignas(64) double energy[kChunk];
-#pragma omp simd reduction(max : max_speed, max_disp) reduction(| : non_finite, any_driven)
-    for (std::uint32_t i = start; i < stop; ++i) {
-      const ParticleTally t = end_step(arrays, i, second);
-      energy[i - start] = t.kinetic_energy;
-      max_speed = std::max(max_speed, t.speed_squared);
-      non_finite |= t.non_finite;
-      if constexpr (kBeginNext) {
-        max_disp = std::max(max_disp, begin_step(arrays, i, first));
-        any_driven |= wide_group(arrays, i) == kWideDriven;
-      }
-    }
+    over_lanes(four, start, stop, [&](auto lane, std::uint32_t i) {
+      using T = decltype(lane);
+      LaneMaxima<T>& m = maxima.of<T>();
+      MotionLanes<T> p;
+      p.load(arrays, i);
+      const LaneTally<T> t = end_lanes(p, second);
+      store_values(energy + (i - start), t.kinetic_energy);
+      m.speed = lane_max(m.speed, t.speed_squared);
+      m.non_finite |= t.non_finite;
+      if constexpr (kBeginNext) begin_step(arrays, i, p, first, m);
+      p.store(arrays, i);
+    });
     for (std::uint32_t k = 0; k < stop - start; ++k) lane_energy[k % kLanes] += energy[k];
   }
   double ke = 0.0;
   for (const double e : lane_energy) ke += e;
   BlockTally& tally = tallies_[b];
   tally.kinetic_energy = ke;
-  tally.max_speed_squared = max_speed;
-  tally.non_finite = non_finite != 0;
+  tally.max_speed_squared = maxima.speed();
+  tally.non_finite = maxima.non_finite();
   if constexpr (kBeginNext) {
-    if (any_driven) max_disp = std::max(max_disp, place_driven(b));
+    double max_disp = maxima.displacement();
+    if (maxima.driven()) max_disp = std::max(max_disp, place_driven(b));
     tally.max_displacement_squared = max_disp;
   }
 }
