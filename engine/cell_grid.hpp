@@ -26,6 +26,8 @@ class CellGrid {
   std::uint32_t cell_begin(int cell) const { return start_[cell]; }
   std::uint32_t cell_end(int cell) const { return start_[cell + 1]; }
   const Vec3& position(std::uint32_t e) const { return pos_[e]; }
+  // The cell of the k-th entry given to the last fill(), in the order given.
+  int given_cell(std::size_t k) const { return cell_scratch_[k]; }
   std::uint32_t packed(std::uint32_t e) const { return packed_[e]; }
 
  private:

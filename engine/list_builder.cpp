@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace sfrdem {
 
@@ -28,7 +29,19 @@ struct CellRuns {
 // block 0 is seen through images only).
 struct OwnedSide {
   bool next_is_direct;
-  double upper_face;
+  // Per cell coordinate along the block axis: the layer of cells reaches b's upper face.
+  std::vector<std::uint8_t> reaches_face;
+
+  OwnedSide(const CellGrid& grid, const BlockLayout& layout, int block_axis, int b)
+      : next_is_direct(layout.next(b) == b + 1) {
+    if (block_axis < 0) return;
+    const double face = layout.lo + (b + 1) * layout.width;
+    reaches_face.resize(grid.dims()[block_axis]);
+    for (std::size_t k = 0; k < reaches_face.size(); ++k) {
+      const double edge = grid.upper_edge(block_axis, static_cast<int>(k));
+      reaches_face[k] = edge + 1e-6 * (std::fabs(edge) + std::fabs(face) + 1.0) >= face;
+    }
+  }
 };
 
 // Half a stencil where it can be: within a block slots follow the cell index, so a cell before i's
@@ -45,9 +58,7 @@ CellRuns owned_cell_runs(const CellGrid& grid, const std::vector<std::uint8_t>& 
     if (cell_has_images[grid.index(x, y, z)]) return true;
     if (!side.next_is_direct) return false;
     if (block_axis < 0) return true;
-    const int k = block_axis == 0 ? x : (block_axis == 1 ? y : z);
-    const double edge = grid.upper_edge(block_axis, k);
-    return edge + 1e-6 * (std::fabs(edge) + std::fabs(side.upper_face) + 1.0) >= side.upper_face;
+    return side.reaches_face[block_axis == 0 ? x : (block_axis == 1 ? y : z)] != 0;
   };
   CellRuns runs;
   auto add = [&](int xa, int xb, int y, int z) {
@@ -78,30 +89,28 @@ CellRuns owned_cell_runs(const CellGrid& grid, const std::vector<std::uint8_t>& 
 }  // namespace
 
 void ListBuilder::fill_grid(const ParticleStore& p, const Boundaries& boundaries, double reach) {
-  // Every particle, then the images through which periodic partners see it.
+  // Every particle in slot order (so that the grid's k-th given entry is slot k), then the images
+  // through which periodic partners see them. A cell keeps the order given, and the lists take a
+  // particle's direct partners before its images, so where the images come does not change a list.
   const std::size_t n = p.size();
-  entry_x_.clear();
-  entry_packed_.clear();
-  entry_x_.reserve(n + n / 4);
-  entry_packed_.reserve(n + n / 4);
-  std::vector<std::uint8_t> codes;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    entry_x_.push_back(p.x[i]);
-    entry_packed_.push_back(NeighborList::pack(i, 0));
-    if (!boundaries.any()) continue;
-    codes.clear();
-    boundaries.image_codes(p.x[i], reach, codes);
-    for (std::uint8_t code : codes) {
-      entry_x_.push_back(boundaries.transform(code).apply(p.x[i]));
-      entry_packed_.push_back(NeighborList::pack(i, code));
+  entry_x_.assign(p.x.begin(), p.x.end());
+  entry_packed_.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) entry_packed_[i] = NeighborList::pack(i, 0);
+  if (boundaries.any()) {
+    std::vector<std::uint8_t> codes;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      codes.clear();
+      boundaries.image_codes(p.x[i], reach, codes);
+      for (std::uint8_t code : codes) {
+        entry_x_.push_back(boundaries.transform(code).apply(p.x[i]));
+        entry_packed_.push_back(NeighborList::pack(i, code));
+      }
     }
   }
   grid_.fill(entry_x_, entry_packed_);
   // Cells holding images, whose ownership does not follow the slot order.
   cell_has_images_.assign(grid_.cell_count(), 0);
-  for (std::size_t c = 0; c < grid_.cell_count(); ++c)
-    for (std::uint32_t e = grid_.cell_begin(static_cast<int>(c)); e < grid_.cell_end(static_cast<int>(c)); ++e)
-      cell_has_images_[c] |= NeighborList::image_of(grid_.packed(e)) != 0;
+  for (std::size_t k = n; k < entry_packed_.size(); ++k) cell_has_images_[grid_.given_cell(k)] = 1;
 }
 
 void ListBuilder::list_block(const Scan& scan, int b, std::vector<std::uint32_t>& out,
@@ -109,7 +118,6 @@ void ListBuilder::list_block(const Scan& scan, int b, std::vector<std::uint32_t>
   const ParticleStore& p = scan.p;
   const BlockLayout& layout = scan.layout;
   const double skin = scan.settings.skin;
-  const bool exclude = scan.settings.exclude_rigid_pairs;
   // Pairs owned by block b: a later slot of b itself, or any slot of the next block. Blocks are
   // contiguous slot ranges, so ownership is two comparisons, with a second range when the next block
   // wraps around a periodic axis.
@@ -117,34 +125,40 @@ void ListBuilder::list_block(const Scan& scan, int b, std::vector<std::uint32_t>
   const std::uint32_t block_end = layout.end(b);
   const std::uint32_t upper = next == b + 1 ? layout.end(next) : block_end;
   const std::uint32_t wrap_begin = next == 0 ? layout.begin(0) : 0, wrap_end = next == 0 ? layout.end(0) : 0;
-  const OwnedSide side{next == b + 1, layout.lo + (b + 1) * layout.width};
+  const OwnedSide side(grid_, layout, scan.block_axis, b);
   out.clear();
   std::vector<std::uint32_t> kept;
   for (std::uint32_t i = layout.begin(b); i < block_end; ++i) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
-    const bool rigid_i = p.group[i] != Group::mobile;
     int cx, cy, cz;
-    grid_.coordinates(grid_.cell_of(xi), cx, cy, cz);
+    grid_.coordinates(grid_.given_cell(i), cx, cy, cz);
     const CellRuns runs = owned_cell_runs(grid_, cell_has_images_, scan.block_axis, side, cx, cy, cz);
     std::size_t candidates = 0;
     for (int r = 0; r < runs.count; ++r) candidates += runs.last[r] - runs.first[r];
     kept.resize(candidates);
     std::size_t n = 0;
-    // The tests are combined without branches, since which candidates pass is unpredictable.
-    for (int r = 0; r < runs.count; ++r)
-      for (std::uint32_t e = runs.first[r]; e < runs.last[r]; ++e) {
-        const std::uint32_t packed = grid_.packed(e);
-        const std::uint32_t j = NeighborList::slot_of(packed);
-        // Each pair once: a later slot of block b, or any slot of the next block (unsigned
-        // wrap-around makes each range test one comparison).
-        const bool owned = (j - i - 1u < upper - i - 1u) | (j - wrap_begin < wrap_end - wrap_begin);
-        const bool excluded = exclude & rigid_i & (p.group[j] != Group::mobile);
-        const double cut = ri + p.radius[j] + skin;
-        const bool close = (xi - grid_.position(e)).squaredNorm() < cut * cut;
-        kept[n] = packed;
-        n += owned & !excluded & close;
-      }
+    // The tests are combined without branches, since which candidates pass is unpredictable. Only
+    // for an owner that is not mobile, when pairs of two such particles are excluded, is the
+    // partner's group read.
+    auto scan_runs = [&](auto only_mobile_partners) {
+      for (int r = 0; r < runs.count; ++r)
+        for (std::uint32_t e = runs.first[r]; e < runs.last[r]; ++e) {
+          const std::uint32_t packed = grid_.packed(e);
+          const std::uint32_t j = NeighborList::slot_of(packed);
+          // Each pair once: a later slot of block b, or any slot of the next block (unsigned
+          // wrap-around makes each range test one comparison).
+          const bool owned = (j - i - 1u < upper - i - 1u) | (j - wrap_begin < wrap_end - wrap_begin);
+          bool listed = owned;
+          if constexpr (decltype(only_mobile_partners)::value) listed &= p.group[j] == Group::mobile;
+          const double cut = ri + p.radius[j] + skin;
+          const bool close = (xi - grid_.position(e)).squaredNorm() < cut * cut;
+          kept[n] = packed;
+          n += listed & close;
+        }
+    };
+    if (scan.settings.exclude_rigid_pairs && p.group[i] != Group::mobile) scan_runs(std::true_type{});
+    else scan_runs(std::false_type{});
     // Direct partners first, then those seen through images.
     const std::size_t before = out.size();
     for (std::size_t k = 0; k < n; ++k)
