@@ -1,6 +1,7 @@
 #include "scenarios/comparison/run_report.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/child_process.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace sfrdem::scenarios {
 
@@ -28,19 +30,6 @@ std::string scripts_dir() {
 }
 
 namespace {
-// `word` in single quotes for /bin/sh, its own quotes closed, escaped and reopened.
-std::string shell_quoted(const std::string& word) {
-  std::string out = "'";
-  for (const char c : word) {
-    if (c == '\'')
-      out.append("'\\''");
-    else
-      out.push_back(c);
-  }
-  out.push_back('\'');
-  return out;
-}
-
 std::string last_line(const std::string& file) {
   std::ifstream in(file);
   std::string line, last;
@@ -61,19 +50,22 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
   }
   // Debian's interpreter, where apt puts matplotlib, even when another python3 comes first on PATH.
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::vector<std::string> words{python, path};
-  words.insert(words.end(), arguments.begin(), arguments.end());
-  words.push_back(folder);
+  std::vector<std::string> args{path};
+  args.insert(args.end(), arguments.begin(), arguments.end());
+  args.push_back(folder);
   // The scripts import the Python package (sfrdem.plotting) from its copy beside them
   // (share/sfrdem/python), ahead of any other on the user's path.
   fs::path scripts = scripts_dir();
   if (!scripts.has_filename()) scripts = scripts.parent_path();  // given with a trailing slash
-  std::string command = "PYTHONPATH=" + shell_quoted((scripts.parent_path() / "python").string());
-  if (const char* path = std::getenv("PYTHONPATH"); path && *path) command.append(":").append(shell_quoted(path));
-  command.append(" ");
-  for (const auto& w : words) command.append(shell_quoted(w)).append(" ");
-  command.append("> ").append(shell_quoted(log)).append(" 2>&1");
-  const int status = std::system(command.c_str());
+  std::string python_path = "PYTHONPATH=" + (scripts.parent_path() / "python").string();
+  if (const char* inherited = std::getenv("PYTHONPATH"); inherited && *inherited) python_path.append(":").append(inherited);
+  int status = -1;
+  try {
+    status = io::wait_for_child(io::start_child({python, args, log, /*append_log=*/false, {python_path}}));
+  } catch (const std::runtime_error& e) {
+    spdlog::warn("plots skipped: {}", e.what());
+    return false;
+  }
   if (status != 0) {
     const std::string reason = last_line(log);
     spdlog::warn("plots skipped: {} failed{}; its output is in {} (plots need python3 with matplotlib: Debian "

@@ -5,22 +5,19 @@
 #include "scene_fixtures.hpp"
 #include "scene_runner.hpp"
 
+#include "io/child_process.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fcntl.h>
 #include <filesystem>
 #include <functional>
-#include <spawn.h>
 #include <string>
-#include <sys/wait.h>
 #include <thread>
 #include <vector>
-
-extern char** environ;
 
 namespace sfrdem::testing {
 
@@ -31,44 +28,22 @@ inline std::string write_json_file(const std::string& dir, const std::string& na
   return path;
 }
 
-// Starts `program args...` with its output in `log`, and this process's environment with `extra`
-// ("NAME=value") added. The plots need python3 and take a second per run, so the campaign tests leave
-// them out (SFRDEM_SCRIPTS pointing nowhere) and check the tables; only the child sees that.
+// Starts `program args...` as io::start_child does for sweeps and plots (its own process group, ended
+// with this test), with its output in `log` (truncated) and `extra` ("NAME=value") in its
+// environment. The plots need python3 and take a second per run, so the campaign tests leave them out
+// (SFRDEM_SCRIPTS pointing nowhere) and check the tables; only the child sees that.
 inline pid_t start_program(const std::string& program, const std::vector<std::string>& args, const std::string& log,
                            const std::vector<std::string>& extra = {}) {
   std::vector<std::string> environment{"SFRDEM_SCRIPTS=/nonexistent-sfrdem-scripts"};
   environment.insert(environment.end(), extra.begin(), extra.end());
-  std::vector<char*> envp;
-  for (auto& e : environment) envp.push_back(e.data());
-  for (char** e = environ; *e; ++e)
-    if (std::string(*e).rfind("SFRDEM_SCRIPTS=", 0) != 0) envp.push_back(*e);
-  envp.push_back(nullptr);
-  std::vector<std::string> words{program};
-  words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&files, 1, 2);
-  pid_t pid = 0;
-  const int error = posix_spawn(&pid, program.c_str(), &files, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&files);
-  EXPECT_EQ(error, 0) << "cannot start " << program;
-  return pid;
+  return io::start_child({program, args, log, /*append_log=*/false, environment});
 }
 
 inline pid_t start_sfrdem(const std::vector<std::string>& args, const std::string& log) {
   return start_program(SFRDEM_BINARY, args, log);
 }
 
-inline int wait_for_exit(pid_t pid) {
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
+inline int wait_for_exit(pid_t pid) { return io::wait_for_child(pid); }
 
 struct ProgramResult {
   int exit_code;

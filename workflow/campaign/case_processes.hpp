@@ -1,10 +1,10 @@
 #pragma once
-// The cases of a sweep run as `sfrdem run` subprocesses, each in its own process group with its output
-// appended to its log file. Own process groups mean that a Ctrl-C at the terminal reaches only the
-// sweep, which forwards it once to every running case (they checkpoint and exit 130), instead of each
-// case getting it twice. A case also ends with its sweep: a sweep killed outright (SIGKILL) sends its
-// cases SIGTERM through the kernel (PR_SET_PDEATHSIG), so they checkpoint and stop instead of running
-// on as orphans.
+// The cases of a sweep run as `sfrdem run` subprocesses (io/child_process.hpp), each in its own process
+// group with its output appended to its log file. Own process groups mean that a Ctrl-C at the
+// terminal reaches only the sweep, which forwards it once to every running case (they checkpoint and
+// exit 130), instead of each case getting it twice. A case also ends with its sweep: a sweep killed
+// outright (SIGKILL) sends its cases SIGTERM through the kernel, so they checkpoint and stop instead
+// of running on as orphans, and a sweep started again resumes them.
 #include <optional>
 #include <string>
 #include <sys/types.h>
