@@ -9,39 +9,22 @@
 
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <filesystem>
 #include <sys/resource.h>
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace sfrdem::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Runs the program with files limited to `max_bytes` each, its output in `log`; its exit status.
-// (program_support.hpp's start_program cannot set a resource limit on the child.)
+// Runs the program with files limited to `max_bytes` each (rounded down to the shell's 512-byte
+// blocks), its output in `log`; its exit status. SIGXFSZ is ignored, so that a write beyond the limit
+// fails rather than kills the process (an ignored signal stays ignored across exec).
 int run_with_file_limit(const std::vector<std::string>& args, rlim_t max_bytes, const std::string& log) {
-  std::vector<std::string> words{SFRDEM_BINARY};
+  const std::string limited = "ulimit -f " + std::to_string(max_bytes / 512) + " && trap '' XFSZ && exec \"$0\" \"$@\"";
+  std::vector<std::string> words{"-c", limited, SFRDEM_BINARY};
   words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, STDOUT_FILENO);
-    ::dup2(fd, STDERR_FILENO);
-    const rlimit limit{max_bytes, max_bytes};
-    ::setrlimit(RLIMIT_FSIZE, &limit);
-    ::signal(SIGXFSZ, SIG_IGN);  // a failed write, not a killed process (ignored stays ignored across exec)
-    ::setenv("SFRDEM_SCRIPTS", "/nonexistent-sfrdem-scripts", 1);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return wait_for_exit(pid);
+  return wait_for_exit(start_program("/bin/sh", words, log));
 }
 
 TEST(ResourceFaults, AFullDiskStopsTheRunAndKeepsItsLastGoodCheckpoint) {
