@@ -31,7 +31,8 @@ void CellGrid::coordinates(int cell, int& ix, int& iy, int& iz) const {
   iz = cell / (n_[0] * n_[1]);
 }
 
-void CellGrid::fill(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& packed) {
+void CellGrid::fill(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& packed,
+                    const std::vector<double>& radii) {
   const std::size_t n = positions.size();
   start_.assign(cell_count() + 1, 0);
   cell_scratch_.resize(n);
@@ -40,12 +41,15 @@ void CellGrid::fill(const std::vector<Vec3>& positions, const std::vector<std::u
     ++start_[cell_scratch_[e] + 1];
   }
   for (std::size_t c = 0; c < cell_count(); ++c) start_[c + 1] += start_[c];
-  pos_.resize(n);
+  for (auto* a : {&x_, &y_, &z_, &radius_}) a->resize(n);
   packed_.resize(n);
   std::vector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
   for (std::size_t e = 0; e < n; ++e) {
     const std::uint32_t k = cursor[cell_scratch_[e]]++;
-    pos_[k] = positions[e];
+    x_[k] = positions[e].x();
+    y_[k] = positions[e].y();
+    z_[k] = positions[e].z();
+    radius_[k] = radii[e];
     packed_[k] = packed[e];
   }
 }

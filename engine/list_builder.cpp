@@ -1,7 +1,12 @@
 #include "engine/list_builder.hpp"
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <type_traits>
 
 namespace sfrdem {
@@ -86,6 +91,57 @@ CellRuns owned_cell_runs(const CellGrid& grid, const std::vector<std::uint8_t>& 
   return runs;
 }
 
+// The slots whose pairs with slot i block b owns: a later slot of b itself, or any slot of the next
+// block (blocks are contiguous slot ranges; unsigned wrap-around makes each range test one
+// comparison, and the second range is the next block when it wraps around a periodic axis).
+struct OwnedRange {
+  std::uint32_t i, upper, wrap_begin, wrap_end;
+  bool contains(std::uint32_t j) const { return (j - i - 1u < upper - i - 1u) | (j - wrap_begin < wrap_end - wrap_begin); }
+};
+
+// The candidates of `runs` for a mobile owner at xi, eight at a time with AVX-512 masks (a run holds
+// about 4 entries, so most take one masked step and no branch depends on their number); the listed
+// ones' packed entries are compressed into kept[n...] in order. Exactly the scalar
+// scan's tests and arithmetic (Eigen's squared norm sums (dx^2 + dy^2) + dz^2), so the lists are
+// the same.
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] std::size_t scan_runs_compress(
+    const CellGrid& grid, const CellRuns& runs, const Vec3& xi, double ri, double skin, const OwnedRange& owned,
+    std::uint32_t* kept) {
+  std::size_t n = 0;
+  const __m512d x = _mm512_set1_pd(xi.x()), y = _mm512_set1_pd(xi.y()), z = _mm512_set1_pd(xi.z());
+  const __m512d r = _mm512_set1_pd(ri), s = _mm512_set1_pd(skin);
+  const __m256i index_mask = _mm256_set1_epi32(static_cast<int>(NeighborList::kIndexMask));
+  const __m256i after_i = _mm256_set1_epi32(static_cast<int>(owned.i + 1u));
+  const __m256i own_span = _mm256_set1_epi32(static_cast<int>(owned.upper - owned.i - 1u));
+  const __m256i wrap_begin = _mm256_set1_epi32(static_cast<int>(owned.wrap_begin));
+  const __m256i wrap_span = _mm256_set1_epi32(static_cast<int>(owned.wrap_end - owned.wrap_begin));
+  for (int run = 0; run < runs.count; ++run) {
+    for (std::uint32_t e = runs.first[run], last = runs.last[run]; e < last; e += 8) {
+      const __mmask8 lanes = last - e >= 8 ? 0xff : static_cast<__mmask8>((1u << (last - e)) - 1u);
+      const __m256i packed = _mm256_maskz_loadu_epi32(lanes, grid.packed_entries() + e);
+      const __m256i j = _mm256_and_si256(packed, index_mask);
+      const __mmask8 mine = _mm256_cmplt_epu32_mask(_mm256_sub_epi32(j, after_i), own_span) |
+                            _mm256_cmplt_epu32_mask(_mm256_sub_epi32(j, wrap_begin), wrap_span);
+      const __m512d dx = _mm512_sub_pd(x, _mm512_maskz_loadu_pd(lanes, grid.xs() + e));
+      const __m512d dy = _mm512_sub_pd(y, _mm512_maskz_loadu_pd(lanes, grid.ys() + e));
+      const __m512d dz = _mm512_sub_pd(z, _mm512_maskz_loadu_pd(lanes, grid.zs() + e));
+      const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+      const __m512d cut = _mm512_add_pd(_mm512_add_pd(r, _mm512_maskz_loadu_pd(lanes, grid.radii() + e)), s);
+      const __mmask8 take = lanes & mine & _mm512_cmp_pd_mask(d2, _mm512_mul_pd(cut, cut), _CMP_LT_OQ);
+      _mm256_mask_compressstoreu_epi32(kept + n, take, packed);
+      n += static_cast<std::size_t>(__builtin_popcount(take));
+    }
+  }
+  return n;
+}
+#else
+std::size_t scan_runs_compress(const CellGrid&, const CellRuns&, const Vec3&, double, double, const OwnedRange&,
+                               std::uint32_t*) {
+  throw std::logic_error("the compress scan needs an x86-64 build");
+}
+#endif
+
 }  // namespace
 
 void ListBuilder::fill_grid(const ParticleStore& p, const Boundaries& boundaries, double reach) {
@@ -94,6 +150,7 @@ void ListBuilder::fill_grid(const ParticleStore& p, const Boundaries& boundaries
   // particle's direct partners before its images, so where the images come does not change a list.
   const std::size_t n = p.size();
   entry_x_.assign(p.x.begin(), p.x.end());
+  entry_radius_.assign(p.radius.begin(), p.radius.end());
   entry_packed_.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) entry_packed_[i] = NeighborList::pack(i, 0);
   if (boundaries.any()) {
@@ -103,11 +160,12 @@ void ListBuilder::fill_grid(const ParticleStore& p, const Boundaries& boundaries
       boundaries.image_codes(p.x[i], reach, codes);
       for (std::uint8_t code : codes) {
         entry_x_.push_back(boundaries.transform(code).apply(p.x[i]));
+        entry_radius_.push_back(p.radius[i]);
         entry_packed_.push_back(NeighborList::pack(i, code));
       }
     }
   }
-  grid_.fill(entry_x_, entry_packed_);
+  grid_.fill(entry_x_, entry_packed_, entry_radius_);
   // Cells holding images, whose ownership does not follow the slot order.
   cell_has_images_.assign(grid_.cell_count(), 0);
   for (std::size_t k = n; k < entry_packed_.size(); ++k) cell_has_images_[grid_.given_cell(k)] = 1;
@@ -141,23 +199,22 @@ void ListBuilder::list_block(const Scan& scan, int b, std::vector<std::uint32_t>
     // The tests are combined without branches, since which candidates pass is unpredictable. Only
     // for an owner that is not mobile, when pairs of two such particles are excluded, is the
     // partner's group read.
+    const OwnedRange owned{i, upper, wrap_begin, wrap_end};
     auto scan_runs = [&](auto only_mobile_partners) {
       for (int r = 0; r < runs.count; ++r)
         for (std::uint32_t e = runs.first[r]; e < runs.last[r]; ++e) {
           const std::uint32_t packed = grid_.packed(e);
           const std::uint32_t j = NeighborList::slot_of(packed);
-          // Each pair once: a later slot of block b, or any slot of the next block (unsigned
-          // wrap-around makes each range test one comparison).
-          const bool owned = (j - i - 1u < upper - i - 1u) | (j - wrap_begin < wrap_end - wrap_begin);
-          bool listed = owned;
+          bool listed = owned.contains(j);
           if constexpr (decltype(only_mobile_partners)::value) listed &= p.group[j] == Group::mobile;
-          const double cut = ri + p.radius[j] + skin;
+          const double cut = ri + grid_.radius(e) + skin;
           const bool close = (xi - grid_.position(e)).squaredNorm() < cut * cut;
           kept[n] = packed;
           n += listed & close;
         }
     };
     if (scan.settings.exclude_rigid_pairs && p.group[i] != Group::mobile) scan_runs(std::true_type{});
+    else if (scan.settings.compress) n = scan_runs_compress(grid_, runs, xi, ri, skin, owned, kept.data());
     else scan_runs(std::false_type{});
     // Direct partners first, then those seen through images.
     const std::size_t before = out.size();

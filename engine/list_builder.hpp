@@ -19,6 +19,7 @@ namespace sfrdem {
 struct ListSettings {
   double skin = 0.1;
   bool exclude_rigid_pairs = true;  // pairs of two non-mobile particles are never listed
+  bool compress = false;  // scan runs of candidates with AVX-512 masks (the CPU must have them)
 };
 
 class ListBuilder {
@@ -41,6 +42,7 @@ class ListBuilder {
   std::vector<std::uint8_t> cell_has_images_;  // per cell: it holds an image entry
   std::vector<Vec3> entry_x_;                  // scratch of fill_grid
   std::vector<std::uint32_t> entry_packed_;
+  std::vector<double> entry_radius_;
 };
 
 }  // namespace sfrdem

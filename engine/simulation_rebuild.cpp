@@ -2,6 +2,8 @@
 // re-sort them by block and cell, rebuild the Verlet lists, and carry every tangential history over.
 #include "engine/simulation.hpp"
 
+#include "engine/pair_pass.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -41,7 +43,9 @@ void Simulation::rebuild() {
   layout_ = std::move(layout);
   NeighborList old_list = std::move(list_);
   list_ = list_builder_.build(particles_, layout_, boundaries_,
-                              {settings_.neighbor.skin, settings_.neighbor.exclude_rigid_pairs}, *parallel_);
+                              {settings_.neighbor.skin, settings_.neighbor.exclude_rigid_pairs,
+                               compress_selection_on(settings_.cpu_path)},
+                              *parallel_);
   transfer_history(old_list, new_to_old, remap_sorted);
   x_at_build_ = particles_.x;
   wall_shift_at_build_.resize(walls_.size());

@@ -47,8 +47,9 @@ PairCounts brute_force_pairs(const Simulation& s) {
   return counts;
 }
 
-Simulation random_scene(bool wedge) {
+Simulation random_scene(bool wedge, CpuPath path) {
   auto settings = hooke_settings();
+  settings.cpu_path = path;  // the AVX-512 path scans candidates eight at a time, the others one
   settings.neighbor.min_particles_per_block = 50;  // many blocks, so that many pairs cross blocks
   Simulation s(settings);
   Random random(wedge ? 11 : 7);
@@ -70,18 +71,20 @@ Simulation random_scene(bool wedge) {
 }
 
 TEST(NeighbourList, HoldsEveryPairWithinReachExactlyOnce) {
-  for (const bool wedge : {false, true}) {
-    Simulation s = random_scene(wedge);
-    s.initialise();
-    ASSERT_GT(s.blocks().count, 4) << (wedge ? "wedge" : "periodic box");
-    const PairCounts listed = listed_pairs(s), expected = brute_force_pairs(s);
-    ASSERT_GT(expected.size(), 3000u);
-    EXPECT_EQ(listed.size(), expected.size()) << (wedge ? "wedge" : "periodic box");
-    for (const auto& [pair, count] : listed) {
-      EXPECT_EQ(count, 1) << "pair " << pair.first << "-" << pair.second << " listed " << count << " times";
-      EXPECT_TRUE(expected.count(pair)) << "pair " << pair.first << "-" << pair.second << " is out of reach";
+  for (const CpuPath path : available_cpu_paths())
+    for (const bool wedge : {false, true}) {
+      const std::string label = std::string(wedge ? "wedge" : "periodic box") + ", " + cpu_path_name(path);
+      Simulation s = random_scene(wedge, path);
+      s.initialise();
+      ASSERT_GT(s.blocks().count, 4) << label;
+      const PairCounts listed = listed_pairs(s), expected = brute_force_pairs(s);
+      ASSERT_GT(expected.size(), 3000u);
+      EXPECT_EQ(listed.size(), expected.size()) << label;
+      for (const auto& [pair, count] : listed) {
+        EXPECT_EQ(count, 1) << label << ": pair " << pair.first << "-" << pair.second << " listed " << count << " times";
+        EXPECT_TRUE(expected.count(pair)) << label << ": pair " << pair.first << "-" << pair.second << " is out of reach";
+      }
     }
-  }
 }
 
 }  // namespace
