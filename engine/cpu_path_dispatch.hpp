@@ -27,6 +27,20 @@ template <class F>
 #endif
 }  // namespace cpu_path_detail
 
+// Whether code running for `path` may call functions compiled for AVX-512 F, VL and BW (behind a
+// target attribute): on the AVX-512 path, or in a native build for a CPU that has them.
+inline bool avx512_on(CpuPath path) {
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+  (void)path;
+  return true;
+#elif defined(__x86_64__) && defined(__GNUC__)
+  return path == CpuPath::avx512;
+#else
+  (void)path;
+  return false;
+#endif
+}
+
 template <class F>
 void on_cpu_path(CpuPath path, const F& f) {
 #if SFRDEM_CPU_PATHS

@@ -14,8 +14,6 @@ namespace sfrdem {
 struct ListBuilder::Scan {
   const ParticleStore& p;
   const BlockLayout& layout;
-  const CellGrid& grid;
-  const std::vector<std::uint8_t>& cell_has_images;
   ListSettings settings;
   int block_axis;  // the block coordinate's axis, -1 for the radial one of a wedge
 };
@@ -105,7 +103,7 @@ struct OwnedRange {
 // scan's tests and arithmetic (Eigen's squared norm sums (dx^2 + dy^2) + dz^2), so the lists are
 // the same.
 #if defined(__x86_64__) && defined(__GNUC__)
-[[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] std::size_t scan_runs_compress(
+[[gnu::target("avx512f,avx512vl,avx512bw")]] std::size_t scan_runs_compress(
     const CellGrid& grid, const CellRuns& runs, const Vec3& xi, double ri, double skin, const OwnedRange& owned,
     std::uint32_t* kept) {
   std::size_t n = 0;
@@ -176,9 +174,7 @@ void ListBuilder::list_block(const Scan& scan, int b, std::vector<std::uint32_t>
   const ParticleStore& p = scan.p;
   const BlockLayout& layout = scan.layout;
   const double skin = scan.settings.skin;
-  // Pairs owned by block b: a later slot of b itself, or any slot of the next block. Blocks are
-  // contiguous slot ranges, so ownership is two comparisons, with a second range when the next block
-  // wraps around a periodic axis.
+  // The slots whose pairs block b owns (OwnedRange).
   const int next = layout.next(b);
   const std::uint32_t block_end = layout.end(b);
   const std::uint32_t upper = next == b + 1 ? layout.end(next) : block_end;
@@ -198,7 +194,7 @@ void ListBuilder::list_block(const Scan& scan, int b, std::vector<std::uint32_t>
     std::size_t n = 0;
     // The tests are combined without branches, since which candidates pass is unpredictable. Only
     // for an owner that is not mobile, when pairs of two such particles are excluded, is the
-    // partner's group read.
+    // partner's group read; a mobile owner's runs are scanned eight at a time on the AVX-512 path.
     const OwnedRange owned{i, upper, wrap_begin, wrap_end};
     auto scan_runs = [&](auto only_mobile_partners) {
       for (int r = 0; r < runs.count; ++r)
@@ -234,7 +230,7 @@ NeighborList ListBuilder::build(const ParticleStore& p, const BlockLayout& layou
   fill_grid(p, boundaries, 2.0 * max_radius + settings.skin);
 
   const int block_axis = layout.coordinate == BlockCoordinate::radial ? -1 : static_cast<int>(layout.coordinate);
-  const Scan scan{p, layout, grid_, cell_has_images_, settings, block_axis};
+  const Scan scan{p, layout, settings, block_axis};
   std::vector<std::vector<std::uint32_t>> partners(layout.count);
   std::vector<std::uint32_t> count(n, 0);
   parallel.for_each(layout.count, [&](std::size_t b) { list_block(scan, static_cast<int>(b), partners[b], count); });

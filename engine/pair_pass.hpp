@@ -4,7 +4,6 @@
 // PairBatch and the scatter of the batch's results. All inline: the pass runs inside a function
 // compiled for one CPU path with every call flattened into it (cpu_path_dispatch.hpp).
 #include "engine/boundaries.hpp"
-#include "engine/cpu_path.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/pair_batch.hpp"
 #include "engine/particle_store.hpp"
@@ -91,7 +90,6 @@ inline std::uint32_t select_visits(const double* __restrict gap, const std::uint
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
-constexpr bool kHaveCompressSelection = true;
 [[gnu::target("avx512f,avx512vl,avx512bw")]] inline std::uint32_t select_visits_compress(
     const double* __restrict gap, const std::uint32_t* __restrict partner, const std::uint8_t* __restrict touching,
     std::uint32_t n, std::uint32_t* __restrict visit, std::uint32_t* __restrict ended, std::uint32_t& endings) {
@@ -115,24 +113,12 @@ constexpr bool kHaveCompressSelection = true;
   return select_visits_from(k, visits, gap, partner, touching, n, visit, ended, endings);
 }
 #else
-constexpr bool kHaveCompressSelection = false;
 inline std::uint32_t select_visits_compress(const double* gap, const std::uint32_t* partner,
                                             const std::uint8_t* touching, std::uint32_t n, std::uint32_t* visit,
                                             std::uint32_t* ended, std::uint32_t& endings) {
   return select_visits(gap, partner, touching, n, visit, ended, endings);
 }
 #endif
-
-// Whether this simulation's path may use the compress selection: the AVX-512 path, or a native build
-// for a CPU that has the instructions.
-inline bool compress_selection_on(CpuPath path) {
-#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
-  (void)path;
-  return kHaveCompressSelection;
-#else
-  return kHaveCompressSelection && path == CpuPath::avx512;
-#endif
-}
 
 // Queues the touching pair of entry e (owner i, partner j seen through `image`, separation d) for
 // the batched contact law; the partner's velocity and spin are turned into the owner's frame.

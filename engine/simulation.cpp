@@ -331,7 +331,7 @@ void Simulation::compute_block_pairs(const Law& law, int b) {
   std::uint64_t touching_count = 0;
   PairBatch& batch = *batches_[b];
   batch.size = 0;
-  const bool compress = compress_selection_on(settings_.cpu_path);
+  const bool compress = avx512_on(settings_.cpu_path);
   auto flush = [&] {
     batch.compute<Law, kUpdateHistory>(law.c, dt);
     touching_count += static_cast<std::uint64_t>(batch.size);

@@ -2,7 +2,7 @@
 // re-sort them by block and cell, rebuild the Verlet lists, and carry every tangential history over.
 #include "engine/simulation.hpp"
 
-#include "engine/pair_pass.hpp"
+#include "engine/cpu_path_dispatch.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -44,7 +44,7 @@ void Simulation::rebuild() {
   NeighborList old_list = std::move(list_);
   list_ = list_builder_.build(particles_, layout_, boundaries_,
                               {settings_.neighbor.skin, settings_.neighbor.exclude_rigid_pairs,
-                               compress_selection_on(settings_.cpu_path)},
+                               avx512_on(settings_.cpu_path)},
                               *parallel_);
   transfer_history(old_list, new_to_old, remap_sorted);
   x_at_build_ = particles_.x;
