@@ -27,7 +27,8 @@ struct ChildProgram {
 // the campaign started with.
 pid_t start_child(const ChildProgram& child);
 
-// Waits for the child to end: its exit status, or 128 + the signal that ended it.
+// Waits for the child to end: its exit status, or 128 + the signal that ended it (-1 when `pid` is
+// no child of this process).
 int wait_for_child(pid_t pid);
 
 }  // namespace sfrdem::io
