@@ -32,20 +32,16 @@ void CellGrid::coordinates(int cell, int& ix, int& iy, int& iz) const {
 }
 
 void CellGrid::fill(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& packed,
-                    const std::vector<double>& radii) {
+                    const std::vector<double>& radii, const std::vector<int>& cells) {
   const std::size_t n = positions.size();
   start_.assign(cell_count() + 1, 0);
-  cell_scratch_.resize(n);
-  for (std::size_t e = 0; e < n; ++e) {
-    cell_scratch_[e] = cell_of(positions[e]);
-    ++start_[cell_scratch_[e] + 1];
-  }
+  for (std::size_t e = 0; e < n; ++e) ++start_[cells[e] + 1];
   for (std::size_t c = 0; c < cell_count(); ++c) start_[c + 1] += start_[c];
   for (auto* a : {&x_, &y_, &z_, &radius_}) a->resize(n);
   packed_.resize(n);
   std::vector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
   for (std::size_t e = 0; e < n; ++e) {
-    const std::uint32_t k = cursor[cell_scratch_[e]]++;
+    const std::uint32_t k = cursor[cells[e]]++;
     x_[k] = positions[e].x();
     y_[k] = positions[e].y();
     z_[k] = positions[e].z();

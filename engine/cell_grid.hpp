@@ -21,10 +21,11 @@ class CellGrid {
   // Upper edge along `axis` of the cells with coordinate k on that axis.
   double upper_edge(int axis, int k) const { return lo_[axis] + (k + 1) / inv_size_; }
 
-  // Entries are given in order, each with its position, its packed slot and image, and its radius;
-  // fill() groups them by cell and keeps that order within each cell.
+  // Entries are given in order, each with its position, its packed slot and image, its radius and
+  // its cell (cell_of its position, which the caller often knows already); fill() groups them by
+  // cell and keeps that order within each cell.
   void fill(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& packed,
-            const std::vector<double>& radii);
+            const std::vector<double>& radii, const std::vector<int>& cells);
   std::uint32_t cell_begin(int cell) const { return start_[cell]; }
   std::uint32_t cell_end(int cell) const { return start_[cell + 1]; }
   Vec3 position(std::uint32_t e) const { return Vec3(x_[e], y_[e], z_[e]); }
@@ -35,8 +36,6 @@ class CellGrid {
   const double* zs() const { return z_.data(); }
   const double* radii() const { return radius_.data(); }
   const std::uint32_t* packed_entries() const { return packed_.data(); }
-  // The cell of the k-th entry given to the last fill(), in the order given.
-  int given_cell(std::size_t k) const { return cell_scratch_[k]; }
   std::uint32_t packed(std::uint32_t e) const { return packed_[e]; }
 
  private:
@@ -46,7 +45,6 @@ class CellGrid {
   std::vector<std::uint32_t> start_;
   std::vector<double> x_, y_, z_, radius_;
   std::vector<std::uint32_t> packed_;
-  std::vector<int> cell_scratch_;
 };
 
 }  // namespace sfrdem

@@ -41,6 +41,19 @@ inline bool avx512_on(CpuPath path) {
 #endif
 }
 
+// Whether code running for `path` has 256-bit vectors, so that GCC's four-lane vectors of doubles
+// (motion_kernels.hpp) are single instructions: on the AVX2 and AVX-512 paths, or in a native build
+// for a CPU with AVX. The baseline path's SSE2 emulates them in halves and their shuffles element by
+// element, measured 1.4 to 1.8 times slower than one particle at a time there.
+inline bool vectors256_on(CpuPath path) {
+#if defined(__AVX__)
+  (void)path;
+  return true;
+#else
+  return path != CpuPath::baseline;
+#endif
+}
+
 template <class F>
 void on_cpu_path(CpuPath path, const F& f) {
 #if SFRDEM_CPU_PATHS

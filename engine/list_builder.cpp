@@ -142,11 +142,14 @@ std::size_t scan_runs_compress(const CellGrid&, const CellRuns&, const Vec3&, do
 
 }  // namespace
 
-void ListBuilder::fill_grid(const ParticleStore& p, const Boundaries& boundaries, double reach) {
-  // Every particle in slot order (so that the grid's k-th given entry is slot k), then the images
-  // through which periodic partners see them. A cell keeps the order given, and the lists take a
-  // particle's direct partners before its images, so where the images come does not change a list.
+void ListBuilder::fill_grid(const ParticleStore& p, std::vector<int> slot_cells, const Boundaries& boundaries,
+                            double reach) {
+  // Every particle in slot order (so that entry k is slot k, in the cell the sort found), then the
+  // images through which periodic partners see them. A cell keeps the order given, and the lists
+  // take a particle's direct partners before its images, so where the images come does not change a
+  // list.
   const std::size_t n = p.size();
+  entry_cell_ = std::move(slot_cells);
   entry_x_.assign(p.x.begin(), p.x.end());
   entry_radius_.assign(p.radius.begin(), p.radius.end());
   entry_packed_.resize(n);
@@ -160,13 +163,14 @@ void ListBuilder::fill_grid(const ParticleStore& p, const Boundaries& boundaries
         entry_x_.push_back(boundaries.transform(code).apply(p.x[i]));
         entry_radius_.push_back(p.radius[i]);
         entry_packed_.push_back(NeighborList::pack(i, code));
+        entry_cell_.push_back(grid_.cell_of(entry_x_.back()));
       }
     }
   }
-  grid_.fill(entry_x_, entry_packed_, entry_radius_);
+  grid_.fill(entry_x_, entry_packed_, entry_radius_, entry_cell_);
   // Cells holding images, whose ownership does not follow the slot order.
   cell_has_images_.assign(grid_.cell_count(), 0);
-  for (std::size_t k = n; k < entry_packed_.size(); ++k) cell_has_images_[grid_.given_cell(k)] = 1;
+  for (std::size_t k = n; k < entry_packed_.size(); ++k) cell_has_images_[entry_cell_[k]] = 1;
 }
 
 void ListBuilder::list_block(const Scan& scan, int b, std::vector<std::uint32_t>& out,
@@ -186,7 +190,7 @@ void ListBuilder::list_block(const Scan& scan, int b, std::vector<std::uint32_t>
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
     int cx, cy, cz;
-    grid_.coordinates(grid_.given_cell(i), cx, cy, cz);
+    grid_.coordinates(entry_cell_[i], cx, cy, cz);
     const CellRuns runs = owned_cell_runs(grid_, cell_has_images_, scan.block_axis, side, cx, cy, cz);
     std::size_t candidates = 0;
     for (int r = 0; r < runs.count; ++r) candidates += runs.last[r] - runs.first[r];
@@ -222,12 +226,12 @@ void ListBuilder::list_block(const Scan& scan, int b, std::vector<std::uint32_t>
   }
 }
 
-NeighborList ListBuilder::build(const ParticleStore& p, const BlockLayout& layout, const Boundaries& boundaries,
-                                const ListSettings& settings, Parallel& parallel) {
+NeighborList ListBuilder::build(const ParticleStore& p, std::vector<int> slot_cells, const BlockLayout& layout,
+                                const Boundaries& boundaries, const ListSettings& settings, Parallel& parallel) {
   const std::size_t n = p.size();
   double max_radius = 0.0;
   for (double r : p.radius) max_radius = std::max(max_radius, r);
-  fill_grid(p, boundaries, 2.0 * max_radius + settings.skin);
+  fill_grid(p, std::move(slot_cells), boundaries, 2.0 * max_radius + settings.skin);
 
   const int block_axis = layout.coordinate == BlockCoordinate::radial ? -1 : static_cast<int>(layout.coordinate);
   const Scan scan{p, layout, settings, block_axis};

@@ -29,13 +29,14 @@ class ListBuilder {
   CellGrid& grid() { return grid_; }
   const CellGrid& grid() const { return grid_; }
 
-  // Fresh lists for the sorted particles: partners and owners filled, histories zero, none touching.
-  NeighborList build(const ParticleStore& p, const BlockLayout& layout, const Boundaries& boundaries,
-                     const ListSettings& settings, Parallel& parallel);
+  // Fresh lists for the sorted particles (slot_cells: each slot's grid cell, known from the sort):
+  // partners and owners filled, histories zero, none touching.
+  NeighborList build(const ParticleStore& p, std::vector<int> slot_cells, const BlockLayout& layout,
+                     const Boundaries& boundaries, const ListSettings& settings, Parallel& parallel);
 
  private:
   struct Scan;  // one block's view of the grid while it lists its pairs
-  void fill_grid(const ParticleStore& p, const Boundaries& boundaries, double reach);
+  void fill_grid(const ParticleStore& p, std::vector<int> slot_cells, const Boundaries& boundaries, double reach);
   void list_block(const Scan& scan, int b, std::vector<std::uint32_t>& out, std::vector<std::uint32_t>& count) const;
 
   CellGrid grid_;
@@ -43,6 +44,7 @@ class ListBuilder {
   std::vector<Vec3> entry_x_;                  // scratch of fill_grid
   std::vector<std::uint32_t> entry_packed_;
   std::vector<double> entry_radius_;
+  std::vector<int> entry_cell_;  // the first p.size() are the slots' cells
 };
 
 }  // namespace sfrdem

@@ -25,18 +25,6 @@ FirstHalf first_half_of(const SimulationSettings& s) {
   return {s.dt, 0.5 * s.dt, 0.5 * s.dt / kSphereInertiaFactor, s.integrator == Integrator::velocity_verlet};
 }
 
-// Whether the motion loops take four particles at a time: on the paths with 256-bit vectors. The
-// baseline path's SSE2 emulates a Lanes4 in halves and its shuffles element by element, measured 1.4
-// to 1.8 times slower than one particle at a time; both give the same bits.
-bool four_lanes_on(CpuPath path) {
-#if defined(__AVX__)
-  (void)path;
-  return true;  // a native build for a CPU with 256-bit vectors
-#else
-  return path != CpuPath::baseline;
-#endif
-}
-
 // The first half of a step for lane type T at slot i, with its tallies.
 template <class T>
 [[gnu::always_inline]] inline void begin_step(const MotionArrays& arrays, std::uint32_t i, MotionLanes<T>& p,
@@ -258,7 +246,7 @@ void Simulation::drift_block(int b) {
   const MotionArrays arrays(particles_, x_at_build_);
   const FirstHalf half = first_half_of(settings_);
   BlockMaxima maxima;
-  over_lanes(four_lanes_on(settings_.cpu_path), layout_.begin(b), layout_.end(b), [&](auto lane, std::uint32_t i) {
+  over_lanes(vectors256_on(settings_.cpu_path), layout_.begin(b), layout_.end(b), [&](auto lane, std::uint32_t i) {
     using T = decltype(lane);
     MotionLanes<T> p;
     p.load(arrays, i);
@@ -467,7 +455,7 @@ void Simulation::end_and_begin_step(int b, bool integrate) {
   // particles are in registers. Which particle is the fastest or the first non-finite one is looked
   // up only when it is reported (reduce_health).
   BlockMaxima maxima;
-  const bool four = four_lanes_on(settings_.cpu_path);
+  const bool four = vectors256_on(settings_.cpu_path);
   // The kinetic energy is summed in a fixed pattern of lanes, so that no sum's order depends on the
   // CPU path.
   constexpr std::uint32_t kChunk = 64, kLanes = 8;

@@ -163,7 +163,8 @@ class Simulation {
   std::vector<std::uint8_t> bring_into_domain();  // the image code that brought each slot back
   std::vector<std::uint32_t> kept_slots();        // the slots not being removed
   BlockLayout plan_layout(const std::vector<std::uint32_t>& order);  // and the grid's geometry
-  void sort_by_block_and_cell(std::vector<std::uint32_t>& order, BlockLayout& layout) const;
+  // Returns each new slot's grid cell.
+  std::vector<int> sort_by_block_and_cell(std::vector<std::uint32_t>& order, BlockLayout& layout) const;
   std::vector<std::uint8_t> reorder_particles(const std::vector<std::uint32_t>& order,
                                               const std::vector<std::uint8_t>& remap);
   void transfer_history(const NeighborList& old_list, const std::vector<std::uint32_t>& new_to_old,

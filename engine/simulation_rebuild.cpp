@@ -34,7 +34,7 @@ void Simulation::rebuild() {
   const std::vector<std::uint8_t> remap = bring_into_domain();
   std::vector<std::uint32_t> order = kept_slots();
   BlockLayout layout = plan_layout(order);
-  sort_by_block_and_cell(order, layout);
+  std::vector<int> slot_cells = sort_by_block_and_cell(order, layout);
   const std::vector<std::uint8_t> remap_sorted = reorder_particles(order, remap);
   // Map new slots to the slots the old neighbour lists use.
   std::vector<std::uint32_t> new_to_old(order.size());
@@ -42,7 +42,7 @@ void Simulation::rebuild() {
 
   layout_ = std::move(layout);
   NeighborList old_list = std::move(list_);
-  list_ = list_builder_.build(particles_, layout_, boundaries_,
+  list_ = list_builder_.build(particles_, std::move(slot_cells), layout_, boundaries_,
                               {settings_.neighbor.skin, settings_.neighbor.exclude_rigid_pairs,
                                avx512_on(settings_.cpu_path)},
                               *parallel_);
@@ -144,7 +144,7 @@ BlockLayout Simulation::plan_layout(const std::vector<std::uint32_t>& order) {
   return layout;
 }
 
-void Simulation::sort_by_block_and_cell(std::vector<std::uint32_t>& order, BlockLayout& layout) const {
+std::vector<int> Simulation::sort_by_block_and_cell(std::vector<std::uint32_t>& order, BlockLayout& layout) const {
   // By block, and by cell within a block, for memory locality and contiguous block ranges.
   const CellGrid& grid = list_builder_.grid();
   std::vector<int> cell(particles_.size(), 0), block(particles_.size(), 0);
@@ -157,6 +157,9 @@ void Simulation::sort_by_block_and_cell(std::vector<std::uint32_t>& order, Block
   layout.start.assign(layout.count + 1, 0);
   for (std::uint32_t i : order) ++layout.start[block[i] + 1];
   for (int b = 0; b < layout.count; ++b) layout.start[b + 1] += layout.start[b];
+  std::vector<int> slot_cells(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) slot_cells[k] = cell[order[k]];
+  return slot_cells;
 }
 
 std::vector<std::uint8_t> Simulation::reorder_particles(const std::vector<std::uint32_t>& order,
