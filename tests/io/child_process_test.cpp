@@ -1,27 +1,19 @@
 // io::start_child: what a started program sees (its arguments without a shell, its environment with
 // the replacements, its log) and how its end is reported.
 #include "io/child_process.hpp"
+#include "text_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <unistd.h>
 
 namespace sfrdem::io {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string fresh_log(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("sfrdem-child-test-" + std::to_string(::getpid()));
@@ -36,11 +28,11 @@ TEST(ChildProcess, ArgumentsReachTheProgramAsTheyAreAndOutputAndErrorsShareTheLo
   // A shell would expand $HOME and split at the spaces; no shell reads these words.
   const pid_t pid = start_child({"/bin/echo", {"it's a run; $(no)", "$HOME"}, log, false, {}});
   EXPECT_EQ(wait_for_child(pid), 0);
-  EXPECT_EQ(read_file(log), "it's a run; $(no) $HOME\n");
+  EXPECT_EQ(testing::read_text(log), "it's a run; $(no) $HOME\n");
 
   const std::string both = fresh_log("both.log");
   EXPECT_EQ(wait_for_child(start_child({"/bin/sh", {"-c", "echo out; echo err >&2; exit 3"}, both, false, {}})), 3);
-  EXPECT_EQ(read_file(both), "out\nerr\n");
+  EXPECT_EQ(testing::read_text(both), "out\nerr\n");
 }
 
 TEST(ChildProcess, ReplacementsTakeThePlaceOfInheritedVariablesAndTheRestIsInherited) {
@@ -53,16 +45,18 @@ TEST(ChildProcess, ReplacementsTakeThePlaceOfInheritedVariablesAndTheRestIsInher
                                  false,
                                  {"SFRDEM_CHILD_TEST_REPLACED=replaced", "SFRDEM_CHILD_TEST_NEW=new"}});
   EXPECT_EQ(wait_for_child(pid), 0);
-  EXPECT_EQ(read_file(log),
+  EXPECT_EQ(testing::read_text(log),
             "SFRDEM_CHILD_TEST_KEPT=kept\nSFRDEM_CHILD_TEST_NEW=new\nSFRDEM_CHILD_TEST_REPLACED=replaced\n");
+  ::unsetenv("SFRDEM_CHILD_TEST_REPLACED");
+  ::unsetenv("SFRDEM_CHILD_TEST_KEPT");
 }
 
 TEST(ChildProcess, ALogIsAppendedToOrStartedAfresh) {
   const std::string log = fresh_log("appended.log");
   for (int k = 0; k < 2; ++k) EXPECT_EQ(wait_for_child(start_child({"/bin/echo", {"line"}, log, true, {}})), 0);
-  EXPECT_EQ(read_file(log), "line\nline\n");
+  EXPECT_EQ(testing::read_text(log), "line\nline\n");
   EXPECT_EQ(wait_for_child(start_child({"/bin/echo", {"alone"}, log, false, {}})), 0);
-  EXPECT_EQ(read_file(log), "alone\n");
+  EXPECT_EQ(testing::read_text(log), "alone\n");
 }
 
 TEST(ChildProcess, TheEndIsReportedAsExitStatusOr128PlusTheSignal) {
