@@ -10,6 +10,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(SFRDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SFRDEM_TSAN "Build with ThreadSanitizer" OFF)
+if(SFRDEM_SANITIZE AND SFRDEM_TSAN)
+  message(FATAL_ERROR "SFRDEM_SANITIZE and SFRDEM_TSAN cannot be combined (the sanitizers exclude each other)")
+endif()
+# Either sanitizer: one CPU path, no Python or install tests (they need an uninstrumented program).
+set(SFRDEM_ANY_SANITIZER ${SFRDEM_SANITIZE})
+if(SFRDEM_TSAN)
+  set(SFRDEM_ANY_SANITIZER ON)
+endif()
 option(SFRDEM_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(SFRDEM_NATIVE "Tune for the build machine (-march=native)" OFF)
 
@@ -36,6 +45,13 @@ if(SFRDEM_SANITIZE)
   target_compile_options(sfrdem_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr
                                                   -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   target_link_options(sfrdem_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+if(SFRDEM_TSAN)
+  # The runtimes' own ordering (oneTBB's graph edges, OpenMP's forks, barriers and joins) is invisible
+  # to ThreadSanitizer in their uninstrumented libraries; engine/happens_before.hpp states it.
+  # -g1 (line tables) is all a report's stacks need, and compiles faster than Debug's -g.
+  target_compile_options(sfrdem_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer -O1 -g1)
+  target_link_options(sfrdem_options INTERFACE -fsanitize=thread)
 endif()
 
 include(GNUInstallDirs)

@@ -16,6 +16,6 @@ target_link_libraries(sfrdem_engine PUBLIC Eigen3::Eigen TBB::tbb OpenMP::OpenMP
 target_compile_options(sfrdem_engine PRIVATE -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off -Wno-psabi)
 # One path only in a native build (the build machine's) and under the sanitizers: there the paths'
 # fully inlined copies of the step would take most of CI's compile time, and they run the same source.
-if(SFRDEM_NATIVE OR SFRDEM_SANITIZE)
+if(SFRDEM_NATIVE OR SFRDEM_ANY_SANITIZER)
   target_compile_definitions(sfrdem_engine PRIVATE SFRDEM_SINGLE_CPU_PATH)
 endif()

@@ -14,7 +14,11 @@ function(sfrdem_test_folder folder)
   target_compile_definitions(${target} PRIVATE SFRDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                SFRDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                SFRDEM_BINARY="$<TARGET_FILE:sfrdem>")
-  add_dependencies(${target} sfrdem)
+  # The ThreadSanitizer pass builds only the programs it runs, and none of its tests starts the
+  # program (tools/run-tests.sh); `cmake --build build-tsan` builds the program too, for the rest.
+  if(NOT SFRDEM_TSAN)
+    add_dependencies(${target} sfrdem)
+  endif()
   add_test(NAME ${folder} COMMAND ${target} --gtest_color=no)
   set_tests_properties(${folder} PROPERTIES LABELS ${folder} TIMEOUT 1500)
 endfunction()
@@ -32,7 +36,7 @@ sfrdem_test_folder(docs)
 
 # The Python package (python/sfrdem) on synthetic files and on what this build's program writes.
 # Debian's interpreter, where apt puts numpy. Not under the sanitizers: it tests the readers.
-if(NOT SFRDEM_SANITIZE)
+if(NOT SFRDEM_ANY_SANITIZER)
   add_test(NAME python COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_SOURCE_DIR}/python/tests
                                -t ${CMAKE_SOURCE_DIR}/python)
   set_tests_properties(python PROPERTIES LABELS python TIMEOUT 600
@@ -41,7 +45,7 @@ endif()
 
 # The installed package, used from outside (tests/install/check_install.sh). Not from the sanitizer
 # build: its instrumented libraries would need the sanitizers' run time to link a consumer.
-if(NOT SFRDEM_SANITIZE)
+if(NOT SFRDEM_ANY_SANITIZER)
   add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
                                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install-check)
   set_tests_properties(install PROPERTIES LABELS install TIMEOUT 600)

@@ -2,7 +2,8 @@
 # Sets up sfrdem on a fresh Debian 12 machine and runs the small default scene:
 #   1. installs every package the build, tests, benchmarks and plots need (apt; needs root or sudo;
 #      Slurm and munge for the test that runs a campaign on a single-node cluster of its own);
-#   2. makes the Python package importable (`import sfrdem`), then configures a Release build into
+#   2. makes the Python package importable (`import sfrdem`), builds the oneTBB that the
+#      ThreadSanitizer tests link (tools/build-onetbb-tsan.sh), then configures a Release build into
 #      build/ and builds it;
 #   3. runs examples/couette-small.json (a 30 degree wedge of a small shear cell, about a minute on
 #      2 cores; unless --no-run) and prints where its results are.
@@ -47,6 +48,10 @@ for python in /usr/bin/python3 "$(command -v python3)"; do
   mkdir -p "$site"
   echo "$PWD/python" > "$site/sfrdem.pth"
 done
+
+# The oneTBB the ThreadSanitizer tests link (built from the installed version's source, fetched with
+# apt: the tests then need no network).
+tools/build-onetbb-tsan.sh > /dev/null
 
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release

@@ -10,6 +10,8 @@
 // secular gain (measured 0.5 % of the kinetic energy over 300 tau; it falls about as dt^4.7, 26 times
 // for a halved step). At 0.025 t_c no drift may exceed the band.
 // A dense sheared gas with friction and damping keeps its total momentum to round-off for 2e5 steps.
+// A plane shear cell, driven for 100 tau, books the drive's work as the dashpots' heat plus what the
+// bed holds, to the order its contact law allows the integrator.
 #include "test_support.hpp"
 
 #include "engine/random.hpp"
@@ -142,6 +144,137 @@ TEST(Soak, ADampedFrictionalGasKeepsItsMomentumToRoundOff) {
   // Each step rounds every velocity once: a random walk of about 1e-16 |p| per particle-step.
   EXPECT_LT(worst, 1e-11 * scale);
   EXPECT_GT(s.statistics().touching_pairs, 0u);
+}
+
+// A plane shear cell: a frozen layer of spheres below, a driven layer above moving at `drive` along x,
+// frictionless, damped mobile spheres between, periodic in x and y, no gravity.
+Simulation shear_cell(SimulationSettings settings, double drive) {
+  settings.gravity = Vec3::Zero();
+  Simulation s(std::move(settings));
+  Random random(11);
+  const int n = 8, layers = 7;
+  std::uint64_t id = 1;
+  auto layer = [&](double z, Group group) {
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        s.set_group(s.particles().add(sphere(id++, Vec3(i + 0.5, j + 0.5, z))), group);
+      }
+  };
+  layer(0.5, Group::frozen);
+  for (int k = 0; k < layers; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        // Diameters 0.85..0.95 in layers 0.95 apart: no crystal for the walls to slide over.
+        const Vec3 x(i + 0.5, j + 0.5, 1.475 + 0.95 * k);
+        const Vec3 v(random.uniform(-0.5, 0.5), random.uniform(-0.5, 0.5), random.uniform(-0.5, 0.5));
+        s.particles().add(sphere(id++, x, v, random.uniform(0.85, 0.95)));
+      }
+  layer(1.475 + 0.95 * (layers - 1) + 0.975, Group::driven);
+  s.driven_motion().velocity = Vec3(drive, 0, 0);
+  s.boundaries().set_periodic_box(Vec3::Zero(), Vec3(n, n, layers + 3.0), {true, true, false});
+  s.initialise();
+  return s;
+}
+
+// Power the normal dashpots drew in the last force computation: m_eff gamma_n f v_n^2 over the
+// touching pairs (a frozen partner counts as infinitely heavy, as in the force loop), with the
+// velocities that computation used: velocity Verlet computes the forces of step n+1 at x(n+1) and
+// v(n+1/2) = v(n+1) - dt/2 f(n+1)/m. With mu = 0 and gamma_t = 0 it is all the contacts dissipate.
+double dashpot_power(const Simulation& s) {
+  const auto& p = s.particles();
+  const auto& list = s.neighbors();
+  const ContactCoefficients& c = s.settings().pair;
+  double power = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t e = list.offset[i]; e < list.offset[i + 1]; ++e) {
+      const std::uint32_t j = NeighborList::slot_of(list.partner[e]);
+      const Vec3 d = p.x[i] - s.boundaries().transform(NeighborList::image_of(list.partner[e])).apply(p.x[j]);
+      const double r = d.norm(), overlap = p.radius[i] + p.radius[j] - r;
+      if (overlap <= 0.0) continue;
+      auto velocity = [&](std::uint32_t k) -> Vec3 {
+        return p.group[k] == Group::mobile ? Vec3(p.v[k] - 0.5 * s.dt() * p.inv_mass[k] * p.f[k]) : p.v[k];
+      };
+      const double vn = (velocity(static_cast<std::uint32_t>(i)) - velocity(j)).dot(d) / r;
+      double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+      if (p.group[i] == Group::frozen) meff = p.mass[j];
+      if (p.group[j] == Group::frozen) meff = p.mass[i];
+      const double rh = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+      const double factor = s.settings().law == ContactLawKind::hooke ? 1.0 : std::sqrt(overlap * rh);
+      power += meff * c.gamma_n * factor * vn * vn;
+    }
+  return power;
+}
+
+struct ShearBooks {
+  double work;      // done by the drive on the bed
+  double heat;      // drawn by the dashpots
+  double residual;  // work - heat - (change of the kinetic and elastic energy)
+};
+
+// Keeps the energy books of the shear cell over `duration`, step by step: the drive's work (minus the
+// force the bed puts on the driven layer, times its velocity) and the dashpots' heat, each by the
+// trapezoid rule over the steps, and what the bed holds at the end.
+ShearBooks shear_books(SimulationSettings settings, double dt, double duration) {
+  settings.pair.mu = 0.0;
+  settings.pair.gamma_t = 0.0;
+  settings.dt = dt;
+  const double drive = 1.0;
+  Simulation s = shear_cell(settings, drive);
+  const auto& p = s.particles();
+  auto drive_power = [&] {
+    double power = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.group[i] == Group::driven) power -= p.f[i].x() * drive;
+    return power;
+  };
+  const double e0 = s.kinetic_energy() + s.elastic_energy();
+  double power_before = drive_power(), heat_before = dashpot_power(s), work = 0.0, heat = 0.0;
+  const auto steps = static_cast<std::uint64_t>(std::llround(duration / dt));
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    s.step();
+    const double power_now = drive_power(), heat_now = dashpot_power(s);
+    work += 0.5 * dt * (power_before + power_now);
+    heat += 0.5 * dt * (heat_before + heat_now);
+    power_before = power_now;
+    heat_before = heat_now;
+  }
+  const double stored = s.kinetic_energy() + s.elastic_energy() - e0;
+  return {work, heat, work - heat - stored};
+}
+
+// The books' residual over 100 tau of shear at 0.05, 0.025 and 0.0125 t_c, printed with the work.
+std::vector<ShearBooks> shear_books_at_three_steps(const SimulationSettings& settings) {
+  const double tc = collision_scales(settings.law, settings.pair, 0.5, 0.25, 1.0).collision_time;
+  std::vector<ShearBooks> books;
+  for (double fraction : {0.05, 0.025, 0.0125}) {
+    books.push_back(shear_books(settings, fraction * tc, 100.0));
+    std::cout << law_name(settings.law) << " shear cell, 100 tau at dt = " << fraction << " t_c: drive's work "
+              << books.back().work << ", heat " << books.back().heat << ", residual " << books.back().residual << "\n";
+  }
+  return books;
+}
+
+// Hooke: the dashpot's force jumps to m_eff gamma_n v_n when a contact begins between two steps, so
+// each collision leaves an error of order dt, and the residual falls as dt (a factor of 2 per halving).
+TEST(Soak, ADrivenHookeShearCellTurnsTheDrivesWorkIntoHeatToFirstOrder) {
+  if (!soak_asked()) GTEST_SKIP() << "a soak test: set SFRDEM_SOAK=1 to run it";
+  const auto books = shear_books_at_three_steps(hooke_settings());
+  EXPECT_GT(books[0].work, 100.0);  // the drive works the bed (docs/reliability.md gives what it measured)
+  EXPECT_LT(std::fabs(books[0].residual), 0.02 * books[0].work);
+  EXPECT_GT(books[0].residual / books[1].residual, 1.7);
+  EXPECT_GT(books[1].residual / books[2].residual, 1.7);
+}
+
+// Hertz: every force term, the dashpot's too, starts from zero as sqrt(overlap), so a collision's
+// error is of order dt^1.5 and the residual falls by 2^1.5 = 2.8 per halving: asserted beyond first
+// order's 2.
+TEST(Soak, ADrivenHertzShearCellTurnsTheDrivesWorkIntoHeatBeyondFirstOrder) {
+  if (!soak_asked()) GTEST_SKIP() << "a soak test: set SFRDEM_SOAK=1 to run it";
+  const auto books = shear_books_at_three_steps(hertz_settings());
+  EXPECT_GT(books[0].work, 100.0);
+  EXPECT_LT(std::fabs(books[0].residual), 0.02 * books[0].work);
+  EXPECT_GT(books[0].residual / books[1].residual, 2.2);
+  EXPECT_GT(books[1].residual / books[2].residual, 2.2);
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ TEST(RunCost, TheBoxAndTheChapterScenesWriteOneCostBlock) {
   EXPECT_GT(particles, 100);
   EXPECT_EQ(cost["steps"], 200);
   EXPECT_EQ(cost["particle_steps"].get<double>(), 200 * particles);  // nothing inserted or removed
-  EXPECT_EQ(cost["threads"], 1);
+  EXPECT_EQ(cost["threads"], scene_threads(1));
 
   const SceneOutcome drained = run_scene(with_one_frame_pair_window(tiny_silo(), 2), fresh_folder("cost-silo"));
   std::vector<std::string> box_keys, silo_keys;

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -26,9 +28,24 @@ struct SceneOutcome {
   nlohmann::json manifest;
 };
 
+// The ThreadSanitizer pass of tools/run-tests.sh runs every in-process scene on at least
+// SFRDEM_TEST_THREADS threads of the runtime SFRDEM_TEST_RUNTIME names (tbb or openmp), so that the
+// scenes' walls, drives, insertions and deletions run threaded under it; a test's results do not
+// depend on either (the Determinism tests), so each test still asserts what it asserts.
+inline int scene_threads(int asked) {
+  const char* floor = std::getenv("SFRDEM_TEST_THREADS");
+  return floor ? std::max(asked, std::atoi(floor)) : asked;
+}
+
+inline nlohmann::json on_test_runtime(nlohmann::json input) {
+  if (const char* runtime = std::getenv("SFRDEM_TEST_RUNTIME")) input["parallel"]["runtime"] = runtime;
+  return input;
+}
+
 inline SceneOutcome run_scene(const nlohmann::json& input, const std::string& dir, double stop_at = INFINITY,
                               bool resume = false, int threads = 1) {
-  auto scene = scenarios::load_scene(input, "test-scene.json");
+  threads = scene_threads(threads);
+  auto scene = scenarios::load_scene(on_test_runtime(input), "test-scene.json");
   if (!resume) io::prepare_results_folder(dir, io::FolderMode::fresh, true);
   scenarios::RunOptions options;
   options.output_dir = dir;
