@@ -24,6 +24,10 @@ option(SFRDEM_NATIVE "Tune for the build machine (-march=native)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
+if(SFRDEM_TSAN)
+  message(STATUS "ThreadSanitizer build with the oneTBB of ${TBB_DIR}: unless it was built with the sanitizer "
+                 "(tools/build-onetbb-tsan.sh), expect reports on oneTBB's own tasks")
+endif()
 find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(spdlog REQUIRED)
@@ -47,8 +51,9 @@ if(SFRDEM_SANITIZE)
   target_link_options(sfrdem_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 if(SFRDEM_TSAN)
-  # The runtimes' own ordering (oneTBB's graph edges, OpenMP's forks, barriers and joins) is invisible
-  # to ThreadSanitizer in their uninstrumented libraries; engine/happens_before.hpp states it.
+  # The thread runtimes' own order is invisible to ThreadSanitizer in uninstrumented libraries: this
+  # build wants a oneTBB built with the sanitizer (tools/build-onetbb-tsan.sh prints its -DTBB_DIR),
+  # and engine/openmp_tsan_order.cpp states libgomp's fork, barrier and join.
   # -g1 (line tables) is all a report's stacks need, and compiles faster than Debug's -g.
   target_compile_options(sfrdem_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer -O1 -g1)
   target_link_options(sfrdem_options INTERFACE -fsanitize=thread)

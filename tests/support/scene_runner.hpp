@@ -33,8 +33,8 @@ struct SceneOutcome {
 // scenes' walls, drives, insertions and deletions run threaded under it; a test's results do not
 // depend on either (the Determinism tests), so each test still asserts what it asserts.
 inline int scene_threads(int asked) {
-  const char* floor = std::getenv("SFRDEM_TEST_THREADS");
-  return floor ? std::max(asked, std::atoi(floor)) : asked;
+  const char* least = std::getenv("SFRDEM_TEST_THREADS");
+  return least ? std::max(asked, std::atoi(least)) : asked;
 }
 
 inline nlohmann::json on_test_runtime(nlohmann::json input) {
