@@ -5,11 +5,15 @@
 # it, and reports oneTBB's own task objects as races. So this fetches the source of the very version
 # installed (apt, through a source list of its own: the system's apt sources are not touched), builds
 # it with -fsanitize=thread (about 30 s on 2 cores) and installs it beside the source. Does nothing
-# when that build is already there. tools/setup.sh runs it, so that the tests need no network.
+# when that build is already there. tools/setup.sh runs it, so that the tests need no network (until
+# libtbb-dev changes version: then tools/run-tests.sh fetches that version's source).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD/build-onetbb-tsan"
-version=$(dpkg-query -W -f='${Version}' libtbb-dev)
+# The source package and version that the installed libtbb-dev was built from, of this release.
+version=$(dpkg-query -W -f='${source:Version}' libtbb-dev)
+source_package=$(dpkg-query -W -f='${source:Package}' libtbb-dev)
+codename=$(. /etc/os-release && echo "${VERSION_CODENAME:-bookworm}")
 package="$root/install/lib/cmake/TBB"
 if [ -f "$root/install/version" ] && [ "$(cat "$root/install/version")" = "$version" ]; then
   echo "$package"
@@ -21,13 +25,13 @@ mkdir -p "$root/apt/lists/partial" "$root/apt/sources"
 cat > "$root/apt/sources/debian-src.sources" <<EOF
 Types: deb-src
 URIs: http://deb.debian.org/debian
-Suites: bookworm bookworm-updates
+Suites: $codename $codename-updates
 Components: main
 Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
 
 Types: deb-src
 URIs: http://deb.debian.org/debian-security
-Suites: bookworm-security
+Suites: $codename-security
 Components: main
 Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
 EOF
@@ -36,10 +40,11 @@ apt_options=(-o Dir::Etc::SourceList="$root/apt/sources.list" -o Dir::Etc::Sourc
              -o Dir::State::Lists="$root/apt/lists" -o APT::Sandbox::User=root)
 {
   apt-get "${apt_options[@]}" update -q
-  (cd "$root" && apt-get "${apt_options[@]}" source -q "onetbb=$version")
-} >&2
+  (cd "$root" && apt-get "${apt_options[@]}" source -q "$source_package=$version")
+} >&2 || { echo "build-onetbb-tsan.sh: apt could not fetch the source of $source_package $version (offline, or" \
+                "a version the archive no longer holds: upgrade libtbb-dev and run this again)" >&2; exit 1; }
 
-source_dir=$(find "$root" -maxdepth 1 -type d -name 'onetbb-*' | head -n 1)
+source_dir=$(find "$root" -maxdepth 1 -type d -name "$source_package-*" | head -n 1)
 [ -n "$source_dir" ] || { echo "build-onetbb-tsan.sh: apt gave no onetbb source for $version" >&2; exit 1; }
 jobs=$(nproc 2>/dev/null || echo 2)
 {

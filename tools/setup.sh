@@ -50,8 +50,9 @@ for python in /usr/bin/python3 "$(command -v python3)"; do
 done
 
 # The oneTBB the ThreadSanitizer tests link (built from the installed version's source, fetched with
-# apt: the tests then need no network).
-tools/build-onetbb-tsan.sh > /dev/null
+# apt: the tests then need no network). Without it everything but that test pass works, so a failure
+# here is a warning; tools/run-tests.sh tries again and stops there with the reason.
+tools/build-onetbb-tsan.sh > /dev/null || echo "warning: the ThreadSanitizer tests' oneTBB is not built (above); tools/run-tests.sh will try again" >&2
 
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release

@@ -11,7 +11,7 @@
 // for a halved step). At 0.025 t_c no drift may exceed the band.
 // A dense sheared gas with friction and damping keeps its total momentum to round-off for 2e5 steps.
 // A plane shear cell, driven for 100 tau, books the drive's work as the dashpots' heat plus what the
-// bed holds, to the order its contact law allows the integrator.
+// bed holds, to the integrator's second order.
 #include "test_support.hpp"
 
 #include "engine/random.hpp"
@@ -176,10 +176,13 @@ Simulation shear_cell(SimulationSettings settings, double drive) {
   return s;
 }
 
-// Power the normal dashpots drew in the last force computation: m_eff gamma_n f v_n^2 over the
-// touching pairs (a frozen partner counts as infinitely heavy, as in the force loop), with the
-// velocities that computation used: velocity Verlet computes the forces of step n+1 at x(n+1) and
-// v(n+1/2) = v(n+1) - dt/2 f(n+1)/m. With mu = 0 and gamma_t = 0 it is all the contacts dissipate.
+// Power the normal dashpots draw, as velocity Verlet books it. The integrator changes a particle's
+// kinetic energy over a step by exactly dt/2 f(n) . (v(n) + v(n+1/2))/2 + dt/2 f(n+1) . (v(n+1/2) +
+// v(n+1))/2, so a force f(k) is booked against (v(k-1/2) + 2 v(k) + v(k+1/2))/4 = v(k), the full-step
+// velocity; and the dashpot's force of step k was computed from the half-step velocity v(k-1/2) =
+// v(k) - dt/2 f(k)/m. So its power is m_eff gamma_n f u(k-1/2) u(k) over the touching pairs, u the
+// normal relative velocity (a frozen partner counts as infinitely heavy, as in the force loop). With
+// mu = 0 and gamma_t = 0 this is all the contacts dissipate.
 double dashpot_power(const Simulation& s) {
   const auto& p = s.particles();
   const auto& list = s.neighbors();
@@ -191,16 +194,17 @@ double dashpot_power(const Simulation& s) {
       const Vec3 d = p.x[i] - s.boundaries().transform(NeighborList::image_of(list.partner[e])).apply(p.x[j]);
       const double r = d.norm(), overlap = p.radius[i] + p.radius[j] - r;
       if (overlap <= 0.0) continue;
-      auto velocity = [&](std::uint32_t k) -> Vec3 {
+      auto half_step_velocity = [&](std::uint32_t k) -> Vec3 {
         return p.group[k] == Group::mobile ? Vec3(p.v[k] - 0.5 * s.dt() * p.inv_mass[k] * p.f[k]) : p.v[k];
       };
-      const double vn = (velocity(static_cast<std::uint32_t>(i)) - velocity(j)).dot(d) / r;
+      const double u_half = (half_step_velocity(static_cast<std::uint32_t>(i)) - half_step_velocity(j)).dot(d) / r;
+      const double u_full = (p.v[i] - p.v[j]).dot(d) / r;
       double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
       if (p.group[i] == Group::frozen) meff = p.mass[j];
       if (p.group[j] == Group::frozen) meff = p.mass[i];
       const double rh = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
       const double factor = s.settings().law == ContactLawKind::hooke ? 1.0 : std::sqrt(overlap * rh);
-      power += meff * c.gamma_n * factor * vn * vn;
+      power += meff * c.gamma_n * factor * u_half * u_full;
     }
   return power;
 }
@@ -212,8 +216,9 @@ struct ShearBooks {
 };
 
 // Keeps the energy books of the shear cell over `duration`, step by step: the drive's work (minus the
-// force the bed puts on the driven layer, times its velocity) and the dashpots' heat, each by the
-// trapezoid rule over the steps, and what the bed holds at the end.
+// force the bed puts on the driven layer, times its velocity) and the dashpots' heat, summed over the
+// steps (the trapezoid rule, whose end terms differ from the integrator's by one step's worth), and
+// what the bed holds at the end.
 ShearBooks shear_books(SimulationSettings settings, double dt, double duration) {
   settings.pair.mu = 0.0;
   settings.pair.gamma_t = 0.0;
@@ -254,27 +259,26 @@ std::vector<ShearBooks> shear_books_at_three_steps(const SimulationSettings& set
   return books;
 }
 
-// Hooke: the dashpot's force jumps to m_eff gamma_n v_n when a contact begins between two steps, so
-// each collision leaves an error of order dt, and the residual falls as dt (a factor of 2 per halving).
-TEST(Soak, ADrivenHookeShearCellTurnsTheDrivesWorkIntoHeatToFirstOrder) {
-  if (!soak_asked()) GTEST_SKIP() << "a soak test: set SFRDEM_SOAK=1 to run it";
-  const auto books = shear_books_at_three_steps(hooke_settings());
+// Booked as the integrator books them, work and heat leave only velocity Verlet's own error: second
+// order, a factor of 4 per halving of the step (asserted above 3, where first order gives 2), for the
+// Hooke law (whose spring's force starts from zero at a contact's onset, its slope does not) and for
+// Hertz alike.
+void expect_second_order_books(const SimulationSettings& settings) {
+  const auto books = shear_books_at_three_steps(settings);
   EXPECT_GT(books[0].work, 100.0);  // the drive works the bed (docs/reliability.md gives what it measured)
-  EXPECT_LT(std::fabs(books[0].residual), 0.02 * books[0].work);
-  EXPECT_GT(books[0].residual / books[1].residual, 1.7);
-  EXPECT_GT(books[1].residual / books[2].residual, 1.7);
+  EXPECT_LT(std::fabs(books[0].residual), 0.01 * books[0].work);
+  EXPECT_GT(books[0].residual / books[1].residual, 3.0);
+  EXPECT_GT(books[1].residual / books[2].residual, 3.0);
 }
 
-// Hertz: every force term, the dashpot's too, starts from zero as sqrt(overlap), so a collision's
-// error is of order dt^1.5 and the residual falls by 2^1.5 = 2.8 per halving: asserted beyond first
-// order's 2.
-TEST(Soak, ADrivenHertzShearCellTurnsTheDrivesWorkIntoHeatBeyondFirstOrder) {
+TEST(Soak, ADrivenHookeShearCellTurnsTheDrivesWorkIntoHeatToSecondOrder) {
   if (!soak_asked()) GTEST_SKIP() << "a soak test: set SFRDEM_SOAK=1 to run it";
-  const auto books = shear_books_at_three_steps(hertz_settings());
-  EXPECT_GT(books[0].work, 100.0);
-  EXPECT_LT(std::fabs(books[0].residual), 0.02 * books[0].work);
-  EXPECT_GT(books[0].residual / books[1].residual, 2.2);
-  EXPECT_GT(books[1].residual / books[2].residual, 2.2);
+  expect_second_order_books(hooke_settings());
+}
+
+TEST(Soak, ADrivenHertzShearCellTurnsTheDrivesWorkIntoHeatToSecondOrder) {
+  if (!soak_asked()) GTEST_SKIP() << "a soak test: set SFRDEM_SOAK=1 to run it";
+  expect_second_order_books(hertz_settings());
 }
 
 }  // namespace
