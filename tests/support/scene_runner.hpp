@@ -31,10 +31,11 @@ struct SceneOutcome {
 // The ThreadSanitizer pass of tools/run-tests.sh runs every in-process scene on at least
 // SFRDEM_TEST_THREADS threads of the runtime SFRDEM_TEST_RUNTIME names (tbb or openmp), so that the
 // scenes' walls, drives, insertions and deletions run threaded under it; a test's results do not
-// depend on either (the Determinism tests), so each test still asserts what it asserts.
+// depend on either (the Determinism tests), so each test still asserts what it asserts (a test that
+// compares a run on 1 thread with one on 2 then compares 2 with 2).
 inline int scene_threads(int asked) {
   const char* least = std::getenv("SFRDEM_TEST_THREADS");
-  return least ? std::max(asked, std::atoi(least)) : asked;
+  return least ? std::max(asked, std::stoi(least)) : asked;  // std::stoi: a malformed value throws
 }
 
 inline nlohmann::json on_test_runtime(nlohmann::json input) {
