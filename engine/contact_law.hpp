@@ -39,6 +39,12 @@ inline double HertzHistoryLaw::force_factor(double overlap, double hertz_radius)
   return __builtin_sqrt(overlap * hertz_radius);
 }
 
+// The same factor for a law chosen at run time (energy books and diagnostics, not the hot loops).
+inline double force_factor(ContactLawKind kind, double overlap, double hertz_radius) {
+  return kind == ContactLawKind::hooke ? HookeHistoryLaw::force_factor(overlap, hertz_radius)
+                                       : HertzHistoryLaw::force_factor(overlap, hertz_radius);
+}
+
 // Silbert's normalisation multiplies the Hertz terms by sqrt(overlap / d) with d the unit diameter,
 // which for equal unit spheres is 2x (pairs) and sqrt(2)x (flat walls) the LAMMPS factor
 // (docs/physics/dem.md §2.5). Converting keeps the physics of a monodisperse packing identical and

@@ -11,9 +11,6 @@ double normal_spring_energy(ContactLawKind law, double kn, double overlap, doubl
   if (law == ContactLawKind::hooke) return 0.5 * kn * overlap * overlap;
   return 0.4 * kn * std::sqrt(hertz_radius) * overlap * overlap * std::sqrt(overlap);
 }
-double factor(ContactLawKind law, double overlap, double hertz_radius) {
-  return law == ContactLawKind::hooke ? 1.0 : std::sqrt(overlap * hertz_radius);
-}
 }  // namespace
 
 double Simulation::elastic_energy() const {
@@ -29,7 +26,7 @@ double Simulation::elastic_energy() const {
       if (overlap <= 0.0) continue;
       const double rh = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
       energy += normal_spring_energy(law, settings_.pair.kn, overlap, rh) +
-                0.5 * settings_.pair.kt * factor(law, overlap, rh) * list_.shear[e].squaredNorm();
+                0.5 * settings_.pair.kt * force_factor(law, overlap, rh) * list_.shear[e].squaredNorm();
     }
     for (const Wall& wall : walls_) {
       if (!wall.acts_on(p.group[i])) continue;
@@ -41,7 +38,7 @@ double Simulation::elastic_energy() const {
       const auto& k = wall.coefficients;
       const Vec3& s = wall_shear_[i * wall_slots_ + wall.first_slot + c.slot];
       energy += normal_spring_energy(law, k.kn, c.geometry.overlap, c.geometry.hertz_radius) +
-                0.5 * k.kt * factor(law, c.geometry.overlap, c.geometry.hertz_radius) * s.squaredNorm();
+                0.5 * k.kt * force_factor(law, c.geometry.overlap, c.geometry.hertz_radius) * s.squaredNorm();
     }
   }
   return energy;

@@ -14,9 +14,9 @@ root="$PWD/build-onetbb-tsan"
 version=$(dpkg-query -W -f='${source:Version}' libtbb-dev)
 source_package=$(dpkg-query -W -f='${source:Package}' libtbb-dev)
 codename=$(. /etc/os-release && echo "${VERSION_CODENAME:-bookworm}")
-package="$root/install/lib/cmake/TBB"
+tbb_dir="$root/install/lib/cmake/TBB"
 if [ -f "$root/install/version" ] && [ "$(cat "$root/install/version")" = "$version" ]; then
-  echo "$package"
+  echo "$tbb_dir"
   exit 0
 fi
 
@@ -55,4 +55,4 @@ jobs=$(nproc 2>/dev/null || echo 2)
   cmake --install "$root/build"
 } > "$root/build.log" 2>&1 || { echo "build-onetbb-tsan.sh: the build failed; see $root/build.log" >&2; exit 1; }
 echo "$version" > "$root/install/version"
-echo "$package"
+echo "$tbb_dir"

@@ -203,8 +203,7 @@ double dashpot_power(const Simulation& s) {
       if (p.group[i] == Group::frozen) meff = p.mass[j];
       if (p.group[j] == Group::frozen) meff = p.mass[i];
       const double rh = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-      const double factor = s.settings().law == ContactLawKind::hooke ? 1.0 : std::sqrt(overlap * rh);
-      power += meff * c.gamma_n * factor * u_half * u_full;
+      power += meff * c.gamma_n * force_factor(s.settings().law, overlap, rh) * u_half * u_full;
     }
   return power;
 }
